@@ -1,0 +1,59 @@
+"""actionkit: an action-based behaviour DSL after the rUNSWift 2004 report, chapter 3.
+
+Write behaviours as :class:`Action` subclasses with the seed's hooks (``beginAction``,
+``decideNextAction``, ``finishAction``), compose them through slots (``subState``),
+parent-side hysteresis (``doHysteresis``) and ``outState`` pipelines (``a >> b``), and run
+them one frame at a time with :class:`Brain`. Pure Python, no dependencies.
+"""
+
+from .action import SUBSTATE, Action, Condition, Decision
+from .brain import MAX_HANDOVERS, ROOT_SLOT, Brain, Frame, Observer
+from .errors import (
+    ActionError,
+    ActionInitError,
+    BrainStateError,
+    ConditionError,
+    EmptySlotError,
+    HandoverCycleError,
+    NotAnActionError,
+    SlotConflictError,
+)
+from .hysteresis import Band, Ladder
+from .outcome import DONE, Done, FinishReason, fail
+from .pipeline import Pipeline
+from .trace import TraceEvent, TraceRecorder, active_path, read_jsonl, rich_tree
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "DONE",
+    "MAX_HANDOVERS",
+    "ROOT_SLOT",
+    "SUBSTATE",
+    "Action",
+    "ActionError",
+    "ActionInitError",
+    "Band",
+    "Brain",
+    "BrainStateError",
+    "Condition",
+    "ConditionError",
+    "Decision",
+    "Done",
+    "EmptySlotError",
+    "FinishReason",
+    "Frame",
+    "HandoverCycleError",
+    "Ladder",
+    "NotAnActionError",
+    "Observer",
+    "Pipeline",
+    "SlotConflictError",
+    "TraceEvent",
+    "TraceRecorder",
+    "__version__",
+    "active_path",
+    "fail",
+    "read_jsonl",
+    "rich_tree",
+]

@@ -1,0 +1,50 @@
+"""Exceptions raised by actionkit.
+
+Every message names the action (its path from the root where known), the frame, and what
+to do about it. All of them derive from :class:`ActionError`.
+"""
+
+from __future__ import annotations
+
+__all__ = [
+    "ActionError",
+    "ActionInitError",
+    "BrainStateError",
+    "ConditionError",
+    "EmptySlotError",
+    "HandoverCycleError",
+    "NotAnActionError",
+    "SlotConflictError",
+]
+
+
+class ActionError(Exception):
+    """Base class of every error that actionkit itself raises."""
+
+
+class NotAnActionError(ActionError, TypeError):
+    """Something that is not an Action was given where an Action is required."""
+
+
+class ActionInitError(ActionError, TypeError):
+    """An Action subclass did not call ``super().__init__()``."""
+
+
+class SlotConflictError(ActionError):
+    """One action instance was executed twice in one frame (e.g. in two slots)."""
+
+
+class HandoverCycleError(SlotConflictError):
+    """A chain of handovers in one frame revisited an action or grew too long."""
+
+
+class EmptySlotError(ActionError):
+    """A slot was run while it holds no action."""
+
+
+class ConditionError(ActionError, TypeError):
+    """A hysteresis condition is not callable, or thresholds are inconsistent."""
+
+
+class BrainStateError(ActionError, RuntimeError):
+    """The Brain or an action was used at the wrong time (closed, re-entered, outside a frame)."""
