@@ -1,0 +1,415 @@
+"""Hypothesis strategies and invariant checks for property-testing action trees.
+
+``action_trees()`` draws a random tree of :class:`ScriptedAction`: every node has a few
+slots, each with a pool of candidate children, and a script of per-frame decisions (go
+on, hand over to a sibling, end with DONE or a failure, raise; per slot run, skip,
+switch to another child, clear). Every real hook call lands in a shared :class:`HookLog`,
+and the ``check_*`` functions read that log and return the violations of one invariant
+each (an empty list means it holds)::
+
+    from hypothesis import given
+    from actionkit.testing import action_trees, check_all, run_frames
+
+    @given(action_trees(), st.integers(1, 30))
+    def test_semantics_hold(tree, frames):
+        run_frames(tree, frames)
+        assert check_all(tree.log) == []
+
+Needs ``hypothesis`` (the ``test`` extra).
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass, field
+from typing import Any, NamedTuple, Optional
+
+from hypothesis import strategies as st
+
+from .action import SUBSTATE, Action, Decision
+from .brain import Brain
+from .errors import ActionError
+from .outcome import DONE, fail
+
+__all__ = [
+    "HookLog",
+    "HookRecord",
+    "ScriptedAction",
+    "ScriptedError",
+    "ScriptedTree",
+    "Step",
+    "action_trees",
+    "check_all",
+    "check_begin_finish_alternate",
+    "check_children_finish_first",
+    "check_counter_counts_decides",
+    "check_finish_in_last_frame_or_next",
+    "check_last_frame_id",
+    "check_nothing_open",
+    "check_one_run_per_slot",
+    "check_runs_consecutive",
+    "run_frames",
+    "steps",
+]
+
+VERDICTS = ("go", "handover", "done", "fail", "raise")
+SLOT_OPS = ("run", "skip", "switch", "clear")
+
+
+class ScriptedError(Exception):
+    """Raised by a ScriptedAction whose script says ``raise``."""
+
+
+class HookRecord(NamedTuple):
+    """One hook call: frame, kind (begin/decide/finish), action, counter, reason, where."""
+
+    frame: int
+    kind: str
+    name: str
+    counter: int
+    reason: Optional[str]
+    parent: Optional[str]
+    slot: Optional[str]
+
+
+class HookLog(list[HookRecord]):
+    """The hook calls of a tree, in call order."""
+
+
+@dataclass(frozen=True)
+class Step:
+    """One scripted frame: a verdict and, per slot, an operation ``(op, child_index)``.
+
+    ``catch`` makes the action swallow ScriptedError and ActionError raised by its
+    children, to exercise the path where an ancestor goes on after an error.
+    """
+
+    verdict: str = "go"
+    target: int = 0
+    slot_ops: tuple[tuple[str, int], ...] = ()
+    catch: bool = False
+
+
+class ScriptedAction(Action):
+    """An action whose every decision comes from ``script`` (cycled over its decides).
+
+    ``raise_in="begin"`` (or ``"finish"``) makes every third call of that hook raise
+    ScriptedError, after the call has been logged.
+    """
+
+    def __init__(
+        self,
+        name: str,
+        script: Sequence[Step],
+        log: HookLog,
+        pools: Optional[dict[str, list[ScriptedAction]]] = None,
+        raise_in: Optional[str] = None,
+    ) -> None:
+        super().__init__(name)
+        if not script:
+            raise ValueError(f"{name}: a script needs at least one step")
+        self.script = list(script)
+        self.log = log
+        self.pools = pools or {}
+        self.peers: list[ScriptedAction] = []
+        self.calls = 0
+        self.raise_in = raise_in
+        self.begins = 0
+        self.finishes = 0
+
+    def _record(self, kind: str, reason: Optional[str] = None) -> None:
+        frame = self.frame.id if self.frame is not None else 0
+        parent = self.parent
+        where = parent.name if parent is not None else ("brain" if self.inRun else None)
+        self.log.append(
+            HookRecord(frame, kind, self.name, self.counter, reason, where, self.slot_name)
+        )
+
+    def beginAction(self) -> None:
+        self._record("begin")
+        self.begins += 1
+        if self.raise_in == "begin" and self.begins % 3 == 0:
+            raise ScriptedError(f"{self.name}: scripted error in beginAction")
+        for slot, pool in self.pools.items():
+            if self.slot(slot) is None:
+                self.set_slot(slot, pool[0])
+
+    def decideNextAction(self) -> Decision:
+        self._record("decide")
+        step = self.script[self.calls % len(self.script)]
+        self.calls += 1
+        for (slot, pool), (op, index) in zip(self.pools.items(), step.slot_ops):
+            if op == "clear":
+                self.set_slot(slot, None)
+                continue
+            if op == "skip":
+                continue
+            if op == "switch" or self.slot(slot) is None:
+                self.set_slot(slot, pool[index % len(pool)])
+            try:
+                self.run_slot(slot)
+            except (ScriptedError, ActionError):
+                if not step.catch:
+                    raise
+        if step.verdict == "handover" and self.peers:
+            return self.peers[step.target % len(self.peers)]
+        if step.verdict == "done":
+            return DONE
+        if step.verdict == "fail":
+            return fail("scripted failure")
+        if step.verdict == "raise":
+            raise ScriptedError(f"{self.name}: scripted error at frame {self.lastFrameID}")
+        return None
+
+    def finishAction(self) -> None:
+        reason = self.finishReason.value if self.finishReason is not None else None
+        frame = self.frame.id if self.frame is not None else 0
+        self.log.append(HookRecord(frame, "finish", self.name, self.counter, reason, None, None))
+        self.finishes += 1
+        if self.raise_in == "finish" and self.finishes % 3 == 0:
+            raise ScriptedError(f"{self.name}: scripted error in finishAction")
+
+
+@dataclass
+class ScriptedTree:
+    """A drawn tree: its root, every node by name, and the shared hook log."""
+
+    root: ScriptedAction
+    nodes: dict[str, ScriptedAction]
+    log: HookLog = field(default_factory=HookLog)
+    brain: Optional[Brain] = None
+    errors: list[BaseException] = field(default_factory=list)
+
+
+def steps(n_slots: int, max_pool: int) -> st.SearchStrategy[Step]:
+    """One scripted decision for an action with ``n_slots`` slots."""
+    op = st.tuples(
+        st.sampled_from(("run", "run", "run", "skip", "switch", "clear")),
+        st.integers(0, max(max_pool - 1, 0)),
+    )
+    return st.builds(
+        Step,
+        verdict=st.sampled_from(("go", "go", "go", "go", "handover", "handover", "done", "fail", "raise")),
+        target=st.integers(0, max(max_pool - 1, 0)),
+        slot_ops=st.tuples(*([op] * n_slots)),
+        catch=st.booleans(),
+    )
+
+
+@st.composite
+def action_trees(
+    draw: Callable[[st.SearchStrategy[Any]], Any],
+    max_depth: int = 3,
+    max_slots: int = 2,
+    max_pool: int = 2,
+    max_script: int = 6,
+    share_instances: bool = True,
+) -> ScriptedTree:
+    """A random :class:`ScriptedTree` of depth at most ``max_depth``.
+
+    Some nodes raise in every third ``beginAction`` or ``finishAction``. With
+    ``share_instances`` a pool may also hold an instance from a sibling slot's pool,
+    so a tree can run one instance in two slots (which must raise SlotConflictError).
+    """
+    log = HookLog()
+    names = itertools.count()
+    nodes: dict[str, ScriptedAction] = {}
+
+    def build(depth: int) -> ScriptedAction:
+        name = f"n{next(names)}"
+        n_slots = draw(st.integers(0, max_slots)) if depth < max_depth else 0
+        slot_names = [SUBSTATE] + [f"s{i}" for i in range(1, n_slots)]
+        pools: dict[str, list[ScriptedAction]] = {}
+        for slot in slot_names[:n_slots]:
+            pool = [build(depth + 1) for _ in range(draw(st.integers(1, max_pool)))]
+            for member in pool:
+                member.peers = pool
+            pools[slot] = pool
+        if share_instances and len(pools) > 1 and draw(st.booleans()):
+            first, second = list(pools.values())[:2]
+            second.append(first[0])
+        script = draw(st.lists(steps(len(pools), max_pool), min_size=1, max_size=max_script))
+        raise_in = draw(st.sampled_from((None, None, None, "begin", "finish")))
+        node = ScriptedAction(name, script, log, pools, raise_in)
+        nodes[name] = node
+        return node
+
+    root = build(0)
+    return ScriptedTree(root, nodes, log)
+
+
+def run_frames(tree: ScriptedTree, frames: int, *, close: bool = True) -> ScriptedTree:
+    """Step a Brain over ``tree`` for ``frames`` frames, keeping errors; then close it."""
+    brain = tree.brain if tree.brain is not None else Brain(tree.root)
+    tree.brain = brain
+    for _ in range(frames):
+        try:
+            brain.step()
+        except (ScriptedError, ActionError) as exc:
+            tree.errors.append(exc)
+    if close:
+        try:
+            brain.close()
+        except ScriptedError as exc:
+            tree.errors.append(exc)
+    return tree
+
+
+# ----- invariant checks ---------------------------------------------------------------
+def _by_action(log: Iterable[HookRecord]) -> dict[str, list[HookRecord]]:
+    out: dict[str, list[HookRecord]] = {}
+    for rec in log:
+        out.setdefault(rec.name, []).append(rec)
+    return out
+
+
+def _runs(records: list[HookRecord]) -> list[list[HookRecord]]:
+    """Split one action's records into runs (begin ... finish)."""
+    runs: list[list[HookRecord]] = []
+    for rec in records:
+        if rec.kind == "begin" or not runs:
+            runs.append([rec])
+        else:
+            runs[-1].append(rec)
+    return runs
+
+
+def check_begin_finish_alternate(log: Sequence[HookRecord]) -> list[str]:
+    """Per action, begin and finish alternate, starting with begin."""
+    problems = []
+    for name, recs in _by_action(log).items():
+        expect = "begin"
+        for rec in recs:
+            if rec.kind in ("begin", "finish"):
+                if rec.kind != expect:
+                    problems.append(f"{name}: {rec.kind} at frame {rec.frame} where {expect} was due")
+                expect = "finish" if rec.kind == "begin" else "begin"
+    return problems
+
+
+def check_counter_counts_decides(log: Sequence[HookRecord]) -> list[str]:
+    """Every decide is inside a run; counter is 0 at begin and k at the run's k-th decide."""
+    problems = []
+    for name, recs in _by_action(log).items():
+        open_run = False
+        decides = 0
+        for rec in recs:
+            if rec.kind == "begin":
+                open_run, decides = True, 0
+                if rec.counter != 0:
+                    problems.append(f"{name}: counter {rec.counter} at begin (frame {rec.frame})")
+            elif rec.kind == "decide":
+                decides += 1
+                if not open_run:
+                    problems.append(f"{name}: decide outside a run at frame {rec.frame}")
+                if rec.counter != decides:
+                    problems.append(
+                        f"{name}: counter {rec.counter} at decide {decides} (frame {rec.frame})"
+                    )
+            else:
+                open_run = False
+    return problems
+
+
+def check_runs_consecutive(log: Sequence[HookRecord]) -> list[str]:
+    """A run's decides fall in consecutive frames, one per frame."""
+    problems = []
+    for name, recs in _by_action(log).items():
+        for run in _runs(recs):
+            frames = [r.frame for r in run if r.kind == "decide"]
+            for a, b in zip(frames, frames[1:]):
+                if b != a + 1:
+                    problems.append(f"{name}: a run decided in frame {a} and then in frame {b}")
+    return problems
+
+
+def check_finish_in_last_frame_or_next(log: Sequence[HookRecord]) -> list[str]:
+    """A run finishes in the frame of its last decide or, late, in the frame after."""
+    problems = []
+    for name, recs in _by_action(log).items():
+        for run in _runs(recs):
+            if run[-1].kind != "finish":
+                continue
+            last = max(r.frame for r in run[:-1])
+            if run[-1].frame not in (last, last + 1):
+                problems.append(
+                    f"{name}: last executed in frame {last}, finished in frame {run[-1].frame}"
+                )
+    return problems
+
+
+def check_one_run_per_slot(log: Sequence[HookRecord]) -> list[str]:
+    """Per slot at most one action is in a run: the old one finishes before the new begins."""
+    problems = []
+    holder: dict[tuple[Optional[str], Optional[str]], str] = {}
+    where: dict[str, tuple[Optional[str], Optional[str]]] = {}
+    for rec in log:
+        if rec.kind == "begin":
+            key = (rec.parent, rec.slot)
+            if key in holder:
+                problems.append(
+                    f"{rec.name} began in slot {key} at frame {rec.frame} while "
+                    f"{holder[key]} was still in a run there"
+                )
+            holder[key] = rec.name
+            where[rec.name] = key
+        elif rec.kind == "finish" and rec.name in where:
+            key = where.pop(rec.name)
+            if holder.get(key) == rec.name:
+                del holder[key]
+    return problems
+
+
+def check_children_finish_first(log: Sequence[HookRecord]) -> list[str]:
+    """When an action finishes, none of the runs it started as parent is still open."""
+    problems = []
+    parent_of: dict[str, Optional[str]] = {}
+    for rec in log:
+        if rec.kind == "begin":
+            parent_of[rec.name] = rec.parent
+        elif rec.kind == "finish":
+            parent_of.pop(rec.name, None)
+            orphans = [child for child, parent in parent_of.items() if parent == rec.name]
+            if orphans:
+                problems.append(
+                    f"{rec.name} finished at frame {rec.frame} before its children {orphans}"
+                )
+    return problems
+
+
+def check_nothing_open(log: Sequence[HookRecord]) -> list[str]:
+    """Every run that began has finished (use after ``Brain.close()``)."""
+    open_runs: dict[str, int] = {}
+    for rec in log:
+        if rec.kind == "begin":
+            open_runs[rec.name] = rec.frame
+        elif rec.kind == "finish":
+            open_runs.pop(rec.name, None)
+    return [f"{name}: began at frame {frame}, never finished" for name, frame in open_runs.items()]
+
+
+def check_last_frame_id(log: Sequence[HookRecord], nodes: dict[str, ScriptedAction]) -> list[str]:
+    """Each action's ``lastFrameID`` is the frame of its last decide (0 if never decided)."""
+    last: dict[str, int] = {}
+    for rec in log:
+        if rec.kind == "decide":
+            last[rec.name] = rec.frame
+    return [
+        f"{name}: lastFrameID {node.lastFrameID}, last decide in frame {last.get(name, 0)}"
+        for name, node in nodes.items()
+        if node.lastFrameID != last.get(name, 0)
+    ]
+
+
+def check_all(log: Sequence[HookRecord]) -> list[str]:
+    """All log-only checks together (not ``check_last_frame_id``, which needs the nodes)."""
+    return [
+        *check_begin_finish_alternate(log),
+        *check_counter_counts_decides(log),
+        *check_runs_consecutive(log),
+        *check_finish_in_last_frame_or_next(log),
+        *check_one_run_per_slot(log),
+        *check_children_finish_first(log),
+        *check_nothing_open(log),
+    ]
