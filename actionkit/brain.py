@@ -169,7 +169,9 @@ class Brain:
         raised afterwards. Closing twice does nothing.
         """
         if self._stepping:
-            raise BrainStateError(f"{self.name}.close() was called from inside frame {self.frameID}")
+            raise BrainStateError(
+                f"{self.name}.close() was called from inside frame {self.frameID}"
+            )
         if self._closed:
             return
         self._closed = True
@@ -215,7 +217,7 @@ class Brain:
                 f"{_describe(owner)}: slot {name!r} is empty at frame {self.frameID}; "
                 f"assign an action first (self.subState = X() or self.set_slot({name!r}, X()))"
             )
-        if owner is not self and owner._runOwner is None:
+        if isinstance(owner, Action) and owner._runOwner is None:
             raise BrainStateError(
                 f"{_describe(owner)} ran slot {name!r} at frame {self.frameID} while not in a "
                 "run (from finishAction?); run children only from beginAction or decideNextAction"

@@ -118,12 +118,14 @@ class Ladder:
 
     def region(self, value: float) -> int:
         """Index of the action for ``value`` with no history (band midpoints split)."""
-        for i, (low, high) in enumerate(zip(self.lows, self.highs)):
+        for i, (low, high) in enumerate(zip(self.lows, self.highs, strict=True)):
             if value < (low + high) / 2:
                 return i
         return len(self.actions) - 1
 
-    def apply(self, parent: Action, *, slot: str = SUBSTATE, min_dwell: int = 0) -> Optional[Action]:
+    def apply(
+        self, parent: Action, *, slot: str = SUBSTATE, min_dwell: int = 0
+    ) -> Optional[Action]:
         """Switch ``parent``'s slot along the ladder for this frame; return the occupant.
 
         An occupant not on the ladder is replaced by the action for the signal's region.

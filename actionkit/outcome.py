@@ -7,7 +7,7 @@ builds a failure the parent can read (``child.outcome.reason``).
 
 from __future__ import annotations
 
-from enum import Enum
+from enum import StrEnum
 
 __all__ = ["DONE", "Done", "FinishReason", "fail"]
 
@@ -46,7 +46,7 @@ def fail(reason: str) -> Done:
     return Done(reason, ok=False)
 
 
-class FinishReason(str, Enum):
+class FinishReason(StrEnum):
     """Why a run ended; read it as ``self.finishReason`` inside ``finishAction()``."""
 
     HANDOVER = "handover"

@@ -53,10 +53,6 @@ __all__ = [
     "steps",
 ]
 
-VERDICTS = ("go", "handover", "done", "fail", "raise")
-SLOT_OPS = ("run", "skip", "switch", "clear")
-
-
 class ScriptedError(Exception):
     """Raised by a ScriptedAction whose script says ``raise``."""
 
@@ -139,7 +135,7 @@ class ScriptedAction(Action):
         self._record("decide")
         step = self.script[self.calls % len(self.script)]
         self.calls += 1
-        for (slot, pool), (op, index) in zip(self.pools.items(), step.slot_ops):
+        for (slot, pool), (op, index) in zip(self.pools.items(), step.slot_ops, strict=False):
             if op == "clear":
                 self.set_slot(slot, None)
                 continue
@@ -190,7 +186,7 @@ def steps(n_slots: int, max_pool: int) -> st.SearchStrategy[Step]:
     )
     return st.builds(
         Step,
-        verdict=st.sampled_from(("go", "go", "go", "go", "handover", "handover", "done", "fail", "raise")),
+        verdict=st.sampled_from(("go",) * 4 + ("handover",) * 2 + ("done", "fail", "raise")),
         target=st.integers(0, max(max_pool - 1, 0)),
         slot_ops=st.tuples(*([op] * n_slots)),
         catch=st.booleans(),
@@ -283,7 +279,9 @@ def check_begin_finish_alternate(log: Sequence[HookRecord]) -> list[str]:
         for rec in recs:
             if rec.kind in ("begin", "finish"):
                 if rec.kind != expect:
-                    problems.append(f"{name}: {rec.kind} at frame {rec.frame} where {expect} was due")
+                    problems.append(
+                        f"{name}: {rec.kind} at frame {rec.frame} where {expect} was due"
+                    )
                 expect = "finish" if rec.kind == "begin" else "begin"
     return problems
 
@@ -318,7 +316,7 @@ def check_runs_consecutive(log: Sequence[HookRecord]) -> list[str]:
     for name, recs in _by_action(log).items():
         for run in _runs(recs):
             frames = [r.frame for r in run if r.kind == "decide"]
-            for a, b in zip(frames, frames[1:]):
+            for a, b in zip(frames, frames[1:], strict=False):
                 if b != a + 1:
                     problems.append(f"{name}: a run decided in frame {a} and then in frame {b}")
     return problems

@@ -21,7 +21,7 @@ from actionkit import (
 from .helpers import Parent, Rec
 
 
-class Boom(Exception):
+class BoomError(Exception):
     pass
 
 
@@ -49,7 +49,8 @@ def test_decide_returning_garbage_is_rejected_and_ends_that_run_only():
     child = Rec("c", log, decide=lambda a: "kick")
     parent = Parent("p", log, child)
     brain = Brain(parent)
-    with pytest.raises(NotAnActionError, match=r"p>c\.decideNextAction\(\) returned 'kick' at frame 1"):
+    msg = r"p>c\.decideNextAction\(\) returned 'kick' at frame 1"
+    with pytest.raises(NotAnActionError, match=msg):
         brain.step()
     assert child.finishReason is FinishReason.ERROR and parent.inRun
 
@@ -134,7 +135,7 @@ def test_exception_in_decide_ends_only_that_run_and_carries_the_path():
 
     def explode(a):
         if a.counter == 2:
-            raise Boom("bad sensor")
+            raise BoomError("bad sensor")
 
     mid = Parent("mid", log, leaf, decide=explode)
 
@@ -146,7 +147,7 @@ def test_exception_in_decide_ends_only_that_run_and_carries_the_path():
     top = Top()
     brain = Brain(top)
     brain.step()
-    with pytest.raises(Boom) as info:
+    with pytest.raises(BoomError) as info:
         brain.step()
     err = info.value
     assert err.actionkit_path == "Top>mid" and err.actionkit_frame == 2
@@ -167,11 +168,11 @@ def test_exception_in_begin_and_in_finish():
     class BadBegin(Rec):
         def beginAction(self):
             super().beginAction()
-            raise Boom("begin")
+            raise BoomError("begin")
 
     bad = BadBegin("bb", log)
     brain = Brain(Parent("p", log, bad))
-    with pytest.raises(Boom) as info:
+    with pytest.raises(BoomError) as info:
         brain.step()
     assert info.value.actionkit_hook == "beginAction"
     assert log[-1] == (1, "finish", "bb", "error")
@@ -179,12 +180,12 @@ def test_exception_in_begin_and_in_finish():
     class BadFinish(Rec):
         def finishAction(self):
             super().finishAction()
-            raise Boom("finish")
+            raise BoomError("finish")
 
     bf = BadFinish("bf", log, decide=lambda a: Action(name="next"))
     parent = Parent("p2", log, bf)
     brain = Brain(parent)
-    with pytest.raises(Boom):
+    with pytest.raises(BoomError):
         brain.step()
     assert not bf.inRun and parent.subState is bf and parent.inRun  # the handover did not happen
 
@@ -195,13 +196,13 @@ def test_close_finishes_everything_even_if_a_finish_raises():
     class BadFinish(Rec):
         def finishAction(self):
             super().finishAction()
-            raise Boom("finish")
+            raise BoomError("finish")
 
     leaf = BadFinish("leaf", log)
     top = Parent("top", log, Parent("mid", log, leaf))
     brain = Brain(top)
     brain.step()
-    with pytest.raises(Boom):
+    with pytest.raises(BoomError):
         brain.close()
     assert [e[2] for e in log if e[1] == "finish"] == ["leaf", "mid", "top"]
     assert not top.inRun and brain.closed

@@ -85,9 +85,9 @@ def test_do_hysteresis_matches_the_seed_pseudocode(conditions, start):
     parent.subState = {"a1": a1, "a2": a2, None: None}[start]
     model = parent.subState
     for c1, c2 in conditions:
-        calls = []
-        parent.doHysteresis(a1, lambda c1=c1: calls.append(1) or c1, a2,
-                            lambda c2=c2: calls.append(2) or c2)
+        calls: list[int] = []
+        parent.doHysteresis(a1, lambda c1=c1, calls=calls: calls.append(1) or c1, a2,
+                            lambda c2=c2, calls=calls: calls.append(2) or c2)
         if model is a1:
             expected_calls = [1]
             if c1:
