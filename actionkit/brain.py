@@ -281,6 +281,16 @@ class Brain:
         self, action: Action, target: Action, chain: list[Action], f: int
     ) -> Optional[Exception]:
         """Why ``action`` may not hand over to ``target`` now, or None if it may."""
+        if "_slots" not in target.__dict__:
+            return ActionInitError(
+                f"{action.path} handed over to a {type(target).__name__} whose __init__ did "
+                "not call super().__init__(); add it as the first line of __init__"
+            )
+        if target._runOwner is not None and target._brain is not self:
+            return BrainStateError(
+                f"{action.path} handed over to {target.name}, which is in a run in another "
+                "Brain; an action instance belongs to one Brain at a time"
+            )
         if target.lastFrameID == f and target._brain is self:
             names = ">".join(a.name for a in chain) + f">{target.name}"
             if target in chain:

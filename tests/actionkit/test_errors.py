@@ -110,6 +110,19 @@ def test_forgotten_super_init():
         Brain(Lazy()).step()
 
 
+def test_handover_to_an_uninitialised_action_blames_the_one_handing_over():
+    class Lazy(Action):
+        def __init__(self):
+            pass
+
+    log = []
+    child = Rec("c", log, decide=lambda a: Lazy())
+    parent = Parent("p", log, child)
+    with pytest.raises(ActionInitError, match=r"p>c handed over to a Lazy"):
+        Brain(parent).step()
+    assert child.finishReason is FinishReason.ERROR and parent.inRun
+
+
 def test_run_sub_state_outside_a_frame():
     with pytest.raises(BrainStateError, match="outside a frame"):
         Parent("p", [], Action()).runSubState()
