@@ -1,0 +1,254 @@
+"""An ERS-7-sized robot body on the 2D field: walk, head, mouth, holding, special actions.
+
+The body is a dynamic pymunk box dragged by a kinematic control body through a pivot
+joint and a gear joint with limited force and torque (traction), so robots push the
+ball and each other and stall against walls; the pivot's force is the leg load. The
+walk command ramps under acceleration limits and slips by a little noise each frame.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+from typing import Optional
+
+import pymunk
+
+from skills.contract import ERS7, Command, RobotLimits
+
+from . import params as P
+
+__all__ = ["SimRobot"]
+
+_HALF = P.BODY_LENGTH / 2
+
+
+def _approach(value: float, target: float, step: float) -> float:
+    if value < target:
+        return min(target, value + step)
+    return max(target, value - step)
+
+
+class SimRobot:
+    """One robot's body and actuators; ``apply`` takes a Command, ``after_physics`` updates."""
+
+    def __init__(
+        self,
+        space: pymunk.Space,
+        number: int,
+        team: int,
+        pose: tuple[float, float, float],
+        rng: random.Random,
+        limits: RobotLimits = ERS7,
+    ) -> None:
+        self.number = number
+        self.team = team
+        self.limits = limits
+        self.rng = rng
+        moment = pymunk.moment_for_box(P.BODY_MASS, (P.BODY_LENGTH, P.BODY_WIDTH))
+        self.body = body = pymunk.Body(P.BODY_MASS, moment)
+        self.group = number + 1
+        self.shape = shape = pymunk.Poly.create_box(body, (P.BODY_LENGTH, P.BODY_WIDTH), 0.005)
+        shape.friction = 0.4
+        shape.elasticity = 0.2
+        shape.filter = pymunk.ShapeFilter(group=self.group)
+        self.control = control = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
+        self.pivot = pivot = pymunk.PivotJoint(control, body, (0, 0), (0, 0))
+        pivot.max_bias = 0
+        pivot.max_force = P.TRACTION_FORCE
+        self.gear = gear = pymunk.GearJoint(control, body, 0.0, 1.0)
+        gear.max_bias = 0
+        gear.max_force = P.TURN_TORQUE
+        space.add(body, shape, control, pivot, gear)
+        self.space = space
+        self.hold_joint: Optional[pymunk.PivotJoint] = None
+        self.hold_y = 0.0
+        self.reset(pose)
+
+    def reset(self, pose: tuple[float, float, float]) -> None:
+        """Put the robot at ``pose`` standing still, head level, mouth closed."""
+        x, y, theta = pose
+        for b in (self.body, self.control):
+            b.position = (x, y)
+            b.angle = theta
+            b.velocity = (0.0, 0.0)
+            b.angular_velocity = 0.0
+        self.v_forward = self.v_left = self.v_turn = 0.0  # the walk the legs are doing
+        self.pan = 0.0
+        self.tilt = 0.0
+        self._pan_target = 0.0
+        self._tilt_target = 0.0
+        self.pan_rate = 0.0
+        self.mouth_command = 0.0
+        self.mouth = 0.0
+        self.special: Optional[str] = None
+        self.special_frame = 0
+        self.step_phase = 0.0
+        self.leg_load = 0.0
+        self.odometry = (0.0, 0.0, 0.0)
+        self.pose_error = [0.0, 0.0, 0.0]
+        self.fallen = False
+        self.indicators: dict[str, float] = {}
+        self.kicked: Optional[tuple[str, float, float]] = None  # (kick, strength, direction)
+        if self.hold_joint is not None:
+            self.space.remove(self.hold_joint)
+            self.hold_joint = None
+
+    # ----- geometry ------------------------------------------------------------------------
+    @property
+    def pose(self) -> tuple[float, float, float]:
+        p = self.body.position
+        return p.x, p.y, self.body.angle
+
+    @property
+    def holding(self) -> bool:
+        return self.hold_joint is not None
+
+    def to_local(self, x: float, y: float) -> tuple[float, float]:
+        """Field point -> robot frame (x forward, y left)."""
+        p = self.body.position
+        a = self.body.angle
+        c, s = math.cos(a), math.sin(a)
+        dx, dy = x - p.x, y - p.y
+        return c * dx + s * dy, -s * dx + c * dy
+
+    # ----- commands ------------------------------------------------------------------------
+    def apply(self, command: Optional[Command], dt: float) -> None:
+        """Turn one frame's Command into actuator targets (None or empty: freeze)."""
+        fwd = left = turn = 0.0
+        if command is not None:
+            if command.special is not None and self.special is None:
+                self.special = command.special
+                self.special_frame = 0
+            if command.commanded_walk:
+                fwd, left, turn = command.forward, command.left, command.turn
+            if command.pan is not None:
+                self._pan_target = command.pan
+                self._tilt_target = command.tilt if command.tilt is not None else self.tilt
+            else:
+                self._pan_target, self._tilt_target = self.pan, self.tilt
+            if command.mouth_angle is not None:
+                self.mouth_command = command.mouth_angle
+            lights = command.indicators
+            if lights:
+                self.indicators.update(lights)
+        else:
+            self._pan_target, self._tilt_target = self.pan, self.tilt
+        if self.special is not None or self.fallen:
+            fwd = left = turn = 0.0
+        elif fwd or left or turn:
+            rng = self.rng
+            fwd *= 1.0 + rng.gauss(0.0, P.SLIP_SD)
+            left *= 1.0 + rng.gauss(0.0, P.SLIP_SD)
+            turn += rng.gauss(0.0, P.TURN_DRIFT_SD)
+        self.v_forward = _approach(self.v_forward, fwd, P.ACCEL_FORWARD * dt)
+        self.v_left = _approach(self.v_left, left, P.ACCEL_LEFT * dt)
+        self.v_turn = _approach(self.v_turn, turn, P.ACCEL_TURN * dt)
+        a = self.body.angle
+        c, s = math.cos(a), math.sin(a)
+        control = self.control
+        control.velocity = (c * self.v_forward - s * self.v_left, s * self.v_forward + c * self.v_left)
+        control.angular_velocity = self.v_turn
+        # Head and mouth move toward their targets at their joint speeds.
+        step = P.HEAD_SPEED * dt
+        new_pan = _approach(self.pan, self._pan_target, step)
+        self.pan_rate = (new_pan - self.pan) / dt
+        self.pan = new_pan
+        self.tilt = _approach(self.tilt, self._tilt_target, step)
+        target = self.mouth_command
+        if self.hold_joint is not None and target > P.MOUTH_BLOCKED:
+            target = P.MOUTH_BLOCKED  # the ball under the chin stops the jaw (seed 4.3.1.2)
+        self.mouth = _approach(self.mouth, target, P.MOUTH_SPEED * dt)
+
+    # ----- after the physics of one frame ----------------------------------------------------
+    def after_physics(self, ball: pymunk.Body, dt: float) -> None:
+        """Leg load, walk phase, odometry, holding and the special action's progress."""
+        self.control.position = self.body.position  # keep the drag anchor on the body
+        self.control.angle = self.body.angle
+        self.leg_load = min(1.0, abs(self.pivot.impulse) / (P.TRACTION_FORCE * dt / P.SUBSTEPS))
+        walking = self.v_forward or self.v_left or self.v_turn
+        if walking:
+            self.step_phase = (self.step_phase + dt / P.STEP_PERIOD) % 1.0
+        rng = self.rng
+        k = 1.0 + rng.gauss(0.0, P.ODOMETRY_SD) if walking else 1.0
+        self.odometry = (self.v_forward * dt * k, self.v_left * dt * k, self.v_turn * dt * k)
+        self._update_hold(ball)
+        if self.special is not None:
+            self._run_special(ball)
+
+    def _update_hold(self, ball: pymunk.Body) -> None:
+        bx, by = ball.position
+        lx, ly = self.to_local(bx, by)
+        if self.hold_joint is not None:
+            slot_x = _HALF + P.BALL_RADIUS + 0.005
+            off = math.hypot(lx - slot_x, ly - self.hold_y)
+            if self.tilt > P.HOLD_TILT or off > P.HOLD_LOSE_DISTANCE:
+                self.release(ball)
+            return
+        if self.tilt > P.GRAB_TILT or self.mouth < P.GRAB_MOUTH_MIN or self.special is not None:
+            return
+        if _HALF <= lx <= _HALF + P.GRAB_REACH and abs(ly) <= P.GRAB_HALF_WIDTH:
+            self.capture(ball, ly)
+
+    def capture(self, ball: pymunk.Body, lateral: float) -> None:
+        """Take the ball under the chin, at ``lateral`` off the centre line (clamped)."""
+        self.hold_y = max(-P.HOLD_SLOT, min(P.HOLD_SLOT, lateral))
+        joint = pymunk.PivotJoint(self.body, ball, (_HALF + P.BALL_RADIUS + 0.005, self.hold_y), (0, 0))
+        joint.max_force = P.HOLD_FORCE
+        joint.error_bias = 0.1 ** 60  # pull the ball into its slot within a few substeps
+        self.space.add(joint)
+        self.hold_joint = joint
+        for shape in ball.shapes:
+            shape.filter = pymunk.ShapeFilter(group=self.group)
+
+    def release(self, ball: pymunk.Body) -> None:
+        """Let go of the ball."""
+        if self.hold_joint is not None:
+            self.space.remove(self.hold_joint)
+            self.hold_joint = None
+            for shape in ball.shapes:
+                shape.filter = pymunk.ShapeFilter()
+
+    @property
+    def chin(self) -> bool:
+        """The chin patch touches only a ball held near the centre line (seed 4.3.1.2)."""
+        return self.hold_joint is not None and abs(self.hold_y) < P.CHIN_HALF_WIDTH
+
+    def _run_special(self, ball: pymunk.Body) -> None:
+        name = self.special
+        assert name is not None
+        frames, fire, speed, direction = P.KICKS[name]
+        self.special_frame += 1
+        if self.special_frame == fire:
+            if name == "release":
+                self.release(ball)
+            else:
+                self._kick(ball, name, speed, direction)
+        if self.special_frame >= frames:
+            self.special = None
+
+    def _kick(self, ball: pymunk.Body, name: str, speed: float, direction: float) -> None:
+        held = self.hold_joint is not None
+        lx, ly = self.to_local(*ball.position)
+        if not held and not (P.KICK_REACH[0] <= lx <= P.KICK_REACH[1] and abs(ly) <= P.KICK_HALF_WIDTH):
+            self.kicked = (name, 0.0, 0.0)
+            return
+        if held:
+            self.release(ball)
+        strength = self.kick_strength(name)
+        rng = self.rng
+        error = rng.gauss(0.0, P.KICK_DIRECTION_SD + 0.4 * (1.0 - strength))
+        heading = self.body.angle + direction + error
+        v = speed * strength
+        vx, vy = self.body.velocity
+        ball.velocity = (vx + v * math.cos(heading), vy + v * math.sin(heading))
+        self.kicked = (name, strength, direction + error)
+
+    def kick_strength(self, name: str) -> float:
+        """How well a kick fired now hits: best at the seed's good walk steps (4.3.1.8)."""
+        step = self.step_phase * P.STEPS_PER_CYCLE
+        turning = "cw" if self.v_turn < 0 else "ccw"
+        goods = P.GOOD_STEPS.get((name, turning), (0, 40))
+        off = min(min(abs(step - g) % P.STEPS_PER_CYCLE, P.STEPS_PER_CYCLE - abs(step - g) % P.STEPS_PER_CYCLE)
+                  for g in goods)
+        return P.KICK_MIN_STRENGTH + (1 - P.KICK_MIN_STRENGTH) * math.exp(-((off / P.KICK_STEP_WIDTH) ** 2))

@@ -1,0 +1,99 @@
+"""Referees: the rules of a task, applied after every frame.
+
+- :class:`GameReferee`: a plain game. A goal when the ball crosses a goal line between
+  the posts (then a kick-off reset); with ``walls=False`` a ball leaving the field is
+  put back in 0.2 m inside where it left.
+- :class:`KeepawayReferee`: keepers keep the ball inside a square region from takers.
+  An episode ends when the ball leaves the region or a taker controls it (holds it, or
+  has it within ``CONTROL_DISTANCE`` of its chest) for ``CONTROL_FRAMES`` frames running;
+  then everyone goes back to the start positions.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+from . import params as P
+
+if TYPE_CHECKING:
+    from .world import Field2D
+
+__all__ = ["CONTROL_DISTANCE", "CONTROL_FRAMES", "GameReferee", "KeepawayReferee"]
+
+CONTROL_FRAMES = 4  # a taker controlling the ball this many frames running ends an episode (issue 3)
+CONTROL_DISTANCE = P.BODY_LENGTH / 2 + P.BALL_RADIUS + 0.03  # m from the body centre
+
+
+class GameReferee:
+    """Goals and ball-out for a plain game; team 0 attacks +x, team 1 attacks -x."""
+
+    def __init__(self) -> None:
+        self.score = [0, 0]
+        self.goal_frames: list[tuple[int, int]] = []
+
+    def attach(self, world: Field2D) -> None:
+        self.world = world
+
+    def after_frame(self, world: Field2D) -> None:
+        x, y, _, _ = world.ball_state
+        spec = world.spec
+        half_l, half_w = spec.length / 2, spec.width / 2
+        if abs(x) > half_l + P.BALL_RADIUS and abs(y) < spec.goal_width / 2:
+            team = 0 if x > 0 else 1
+            self.score[team] += 1
+            self.goal_frames.append((world.frame, team))
+            world.events.append(f"goal team {team}")
+            world.reset_positions()
+        elif abs(x) > half_l or abs(y) > half_w:
+            world.events.append("ball out")
+            world.place_ball(max(-half_l + 0.2, min(half_l - 0.2, x)),
+                             max(-half_w + 0.2, min(half_w - 0.2, y)))
+
+
+@dataclass
+class KeepawayReferee:
+    """Keepaway in a square of side ``size`` centred on the field; ``takers`` are robot numbers."""
+
+    size: float
+    takers: tuple[int, ...]
+    episodes: list[float] = field(default_factory=list)
+    end_reasons: list[str] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        if not self.size > 0:
+            raise ValueError(f"KeepawayReferee: size={self.size} must be positive")
+        self._start_frame = 0
+        self._control = 0
+
+    def attach(self, world: Field2D) -> None:
+        half = self.size / 2
+        if half > world.spec.length / 2 or half > world.spec.width / 2:
+            raise ValueError(f"KeepawayReferee: a {self.size} m region does not fit the field")
+        self.world = world
+
+    def after_frame(self, world: Field2D) -> None:
+        x, y, _, _ = world.ball_state
+        half = self.size / 2
+        if abs(x) > half or abs(y) > half:
+            self._end(world, "ball left the region")
+            return
+        controlled = False
+        for robot in world.robots:
+            if robot.number in self.takers:
+                px, py, _ = robot.pose
+                if robot.hold_joint is not None or math.hypot(x - px, y - py) < CONTROL_DISTANCE:
+                    controlled = True
+                    break
+        self._control = self._control + 1 if controlled else 0
+        if self._control >= CONTROL_FRAMES:
+            self._end(world, "taker controlled the ball")
+
+    def _end(self, world: Field2D, reason: str) -> None:
+        self.episodes.append((world.frame - self._start_frame) / P.FRAME_RATE)
+        self.end_reasons.append(reason)
+        world.events.append(f"episode end: {reason}")
+        self._start_frame = world.frame
+        self._control = 0
+        world.reset_positions()

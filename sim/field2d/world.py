@@ -1,0 +1,215 @@
+"""Field2D: the pymunk world of walls, goals, a ball and robots, one behaviour frame per step.
+
+Per frame: each robot with a controller (a :class:`skills.robot.Robot`) senses, thinks
+and commands; robots without one take the Command given to ``step``; then the physics
+runs ``SUBSTEPS`` substeps, the bodies update their sensors, radio messages are
+delivered and the referee rules. Everything random draws from generators seeded from
+``seed``, in a fixed order, so the same seed gives the same run, bit for bit.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+from collections.abc import Callable
+from typing import Any, Optional
+
+import pymunk
+
+from skills.contract import ERS7, Command, Pose, RobotLimits
+from skills.robot import Robot
+from skills.worldmodel import Sensors
+
+from . import params as P
+from .body import SimRobot
+from .camera import infrared, see_ball, see_robots
+
+__all__ = ["Field2D", "FieldSpec"]
+
+FieldSpec = P.FieldSpec
+
+FRAME_TIME = 1.0 / P.FRAME_RATE
+
+
+class Field2D:
+    """The 2D soccer field; ``add_robot`` then ``step`` once per behaviour frame."""
+
+    def __init__(
+        self,
+        spec: FieldSpec = FieldSpec(),
+        *,
+        seed: int = 0,
+        radio: Any = None,
+        referee: Any = None,
+        substeps: int = P.SUBSTEPS,
+    ) -> None:
+        if substeps < 1:
+            raise ValueError(f"Field2D: substeps={substeps} must be at least 1")
+        self.spec = spec
+        self.seed = seed
+        self.substeps = substeps
+        self.rng = random.Random(seed)
+        self.space = space = pymunk.Space()
+        space.iterations = 10
+        self.frame = 0
+        self.time = 0.0
+        self.robots: list[SimRobot] = []
+        self.controllers: dict[int, Robot] = {}
+        self._start: dict[int, tuple[float, float, float]] = {}
+        self._sensor_rng: dict[int, random.Random] = {}
+        self.commands: dict[int, Optional[Command]] = {}
+        self.radio = radio
+        self.referee = referee
+        self.events: list[str] = []
+        self.observers: list[Callable[[Field2D], None]] = []
+        self._build_walls()
+        self.ball = ball = pymunk.Body(P.BALL_MASS, pymunk.moment_for_circle(P.BALL_MASS, 0, P.BALL_RADIUS))
+        shape = pymunk.Circle(ball, P.BALL_RADIUS)
+        shape.elasticity = P.BALL_ELASTICITY
+        shape.friction = 0.3
+        self.ball_shape = shape
+        # Rolling resistance: a velocity-matching joint to the ground with a force cap.
+        roll = pymunk.PivotJoint(space.static_body, ball, (0, 0), (0, 0))
+        roll.max_bias = 0
+        roll.max_force = P.BALL_MASS * P.ROLL_DECEL
+        space.add(ball, shape, roll)
+        space.damping = P.BALL_DAMPING  # drag; negligible for robots, which their paws drive
+        if referee is not None:
+            referee.attach(self)
+
+    # ----- construction ----------------------------------------------------------------
+    def _build_walls(self) -> None:
+        s = self.spec
+        L, W, g, d = s.length / 2, s.width / 2, s.goal_width / 2, s.goal_depth
+        segments = []
+        if s.walls:
+            segments += [((-L, -W), (L, -W)), ((-L, W), (L, W)),
+                         ((-L, -W), (-L, -g)), ((-L, g), (-L, W)),
+                         ((L, -W), (L, -g)), ((L, g), (L, W))]
+        for side in (-1, 1):  # goal boxes: back and sides
+            x0, x1 = side * L, side * (L + d)
+            segments += [((x1, -g), (x1, g)), ((x0, -g), (x1, -g)), ((x0, g), (x1, g))]
+        body = self.space.static_body
+        for a, b in segments:
+            seg = pymunk.Segment(body, a, b, 0.01)
+            seg.elasticity = P.WALL_ELASTICITY
+            seg.friction = 0.5
+            self.space.add(seg)
+
+    def add_robot(
+        self,
+        number: int,
+        team: int,
+        pose: tuple[float, float, float],
+        controller: Optional[Robot] = None,
+        limits: RobotLimits = ERS7,
+    ) -> SimRobot:
+        """Place robot ``number`` of ``team`` at ``pose``; ``controller`` drives it if given."""
+        if any(r.number == number for r in self.robots):
+            raise ValueError(f"Field2D: robot number {number} is already on the field")
+        rng = random.Random(self.rng.getrandbits(64))
+        robot = SimRobot(self.space, number, team, pose, rng, limits)
+        self.robots.append(robot)
+        self._start[number] = pose
+        self._sensor_rng[number] = random.Random(self.rng.getrandbits(64))
+        if controller is not None:
+            self.controllers[number] = controller
+        if self.radio is not None:
+            self.radio.join(number, team)
+        return robot
+
+    def robot(self, number: int) -> SimRobot:
+        for r in self.robots:
+            if r.number == number:
+                return r
+        raise KeyError(f"Field2D: no robot number {number}; numbers are {[r.number for r in self.robots]}")
+
+    def place_ball(self, x: float, y: float, vx: float = 0.0, vy: float = 0.0) -> None:
+        """Put the ball at (x, y) with velocity (vx, vy), releasing it if held."""
+        for r in self.robots:
+            if r.hold_joint is not None:
+                r.release(self.ball)
+        self.ball.position = (x, y)
+        self.ball.velocity = (vx, vy)
+        self.ball.angular_velocity = 0.0
+
+    def reset_positions(self) -> None:
+        """Robots back to their start poses, ball to the centre (a kick-off or an episode reset)."""
+        for r in self.robots:
+            r.reset(self._start[r.number])
+        self.place_ball(0.0, 0.0)
+
+    def set_start(self, number: int, pose: tuple[float, float, float]) -> None:
+        self._start[number] = pose
+
+    # ----- the frame ---------------------------------------------------------------------
+    @property
+    def ball_state(self) -> tuple[float, float, float, float]:
+        p, v = self.ball.position, self.ball.velocity
+        return p.x, p.y, v.x, v.y
+
+    def holder(self) -> Optional[SimRobot]:
+        """The robot holding the ball, if any."""
+        for r in self.robots:
+            if r.hold_joint is not None:
+                return r
+        return None
+
+    def sense(self, robot: SimRobot) -> Sensors:
+        """This frame's raw sensor readings for ``robot``."""
+        rng = self._sensor_rng[robot.number]
+        bx, by = self.ball.position
+        others = [r for r in self.robots if r is not robot]
+        x, y, theta = robot.pose
+        e = robot.pose_error
+        keep = P.POSE_ERROR_KEEP
+        kick = math.sqrt(1 - keep * keep)
+        e[0] = keep * e[0] + rng.gauss(0.0, P.POSE_SD_XY * kick)
+        e[1] = keep * e[1] + rng.gauss(0.0, P.POSE_SD_XY * kick)
+        e[2] = keep * e[2] + rng.gauss(0.0, P.POSE_SD_THETA * kick)
+        pose = Pose(x + e[0], y + e[1], theta + e[2], P.POSE_SD_XY, P.POSE_SD_THETA)
+        radio = self.radio.receive(robot.number, self.frame) if self.radio is not None else ()
+        return Sensors(
+            self.frame, self.time, see_ball(robot, bx, by, rng),
+            see_robots(robot, others, rng) if others else (), robot.odometry, pose,
+            robot.pan, robot.tilt, robot.mouth, robot.chin, infrared(robot, self.space, rng),
+            robot.leg_load, robot.step_phase, robot.fallen, radio, robot.special,
+        )
+
+    def step(self, commands: Optional[dict[int, Command]] = None) -> None:
+        """Run one behaviour frame: controllers think, commands apply, physics runs."""
+        self.frame += 1
+        self.time = self.frame * FRAME_TIME
+        self.events = []
+        radio = self.radio
+        given = commands or {}
+        for robot in self.robots:
+            controller = self.controllers.get(robot.number)
+            if controller is not None:
+                command: Optional[Command] = controller.step(self.sense(robot))
+                if radio is not None:
+                    for payload in controller.radio_out:
+                        radio.send(robot.number, payload, self.frame)
+            else:
+                command = given.get(robot.number)
+            self.commands[robot.number] = command
+            robot.kicked = None
+            robot.apply(command, FRAME_TIME)
+        dt = FRAME_TIME / self.substeps
+        step = self.space.step
+        for _ in range(self.substeps):
+            step(dt)
+        ball = self.ball
+        for robot in self.robots:
+            robot.after_physics(ball, FRAME_TIME)
+        if self.referee is not None:
+            self.referee.after_frame(self)
+        for observer in self.observers:
+            observer(self)
+
+    def physics_only(self, frames: int) -> None:
+        """Step just the physics, as a baseline (no sensing, no behaviour, no referee)."""
+        dt = FRAME_TIME / self.substeps
+        step = self.space.step
+        for _ in range(frames * self.substeps):
+            step(dt)

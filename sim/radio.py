@@ -1,0 +1,93 @@
+"""Team radio with delay, loss and a payload limit (the seed's lossy wireless, 4.4.1).
+
+A message sent in frame f reaches each teammate (never the sender, never the other team)
+in frame ``f + delay`` (plus up to ``jitter`` frames), or is lost with probability
+``loss``, independently per receiver. Payloads over ``payload_limit`` bytes of JSON are
+refused with RadioError; the robot's Command checks the same limit first.
+"""
+
+from __future__ import annotations
+
+import json
+import random
+from collections import defaultdict
+from dataclasses import dataclass
+from typing import Any
+
+from skills.contract import RadioMessage
+
+__all__ = ["Radio", "RadioConfig", "RadioError"]
+
+
+class RadioError(ValueError):
+    """A payload the radio cannot carry."""
+
+
+@dataclass(frozen=True)
+class RadioConfig:
+    """Delay and jitter in frames, loss probability, payload limit in bytes."""
+
+    delay: int = 2
+    jitter: int = 1
+    loss: float = 0.05
+    payload_limit: int = 256
+
+    def __post_init__(self) -> None:
+        if self.delay < 0 or self.jitter < 0:
+            raise ValueError(f"RadioConfig: delay={self.delay} and jitter={self.jitter} must be >= 0")
+        if not 0.0 <= self.loss <= 1.0:
+            raise ValueError(f"RadioConfig: loss={self.loss} must be a probability in [0, 1]")
+        if self.payload_limit <= 0:
+            raise ValueError(f"RadioConfig: payload_limit={self.payload_limit} must be positive")
+
+
+class Radio:
+    """Carries messages between robots of the same team; deterministic for a seed."""
+
+    def __init__(self, config: RadioConfig = RadioConfig(), seed: int = 0) -> None:
+        self.config = config
+        self._rng = random.Random(seed)
+        self._queue: dict[int, list[tuple[int, RadioMessage]]] = defaultdict(list)
+        self._teams: dict[int, int] = {}
+        self.sent = 0
+        self.delivered = 0
+        self.lost = 0
+
+    def join(self, number: int, team: int) -> None:
+        """Register robot ``number`` as a member of ``team``."""
+        self._teams[number] = team
+
+    def send(self, sender: int, payload: Any, frame: int) -> None:
+        """Broadcast ``payload`` from ``sender`` to its teammates."""
+        if sender not in self._teams:
+            raise RadioError(f"radio: robot {sender} has not joined; call join(number, team) first")
+        size = len(json.dumps(payload, separators=(",", ":")).encode())
+        if size > self.config.payload_limit:
+            raise RadioError(
+                f"radio: robot {sender}'s message at frame {frame} is {size} bytes, over the "
+                f"{self.config.payload_limit}-byte payload limit"
+            )
+        cfg, rng = self.config, self._rng
+        team = self._teams[sender]
+        message = RadioMessage(sender, payload, frame)
+        self.sent += 1
+        for receiver, their_team in self._teams.items():
+            if receiver == sender or their_team != team:
+                continue
+            if cfg.loss and rng.random() < cfg.loss:
+                self.lost += 1
+                continue
+            arrival = frame + cfg.delay + (rng.randint(0, cfg.jitter) if cfg.jitter else 0)
+            self._queue[receiver].append((arrival, message))
+
+    def receive(self, receiver: int, frame: int) -> tuple[RadioMessage, ...]:
+        """Messages arriving at ``receiver`` by ``frame``, in send order."""
+        queue = self._queue.get(receiver)
+        if not queue:
+            return ()
+        due = [m for t, m in queue if t <= frame]
+        if not due:
+            return ()
+        self._queue[receiver] = [(t, m) for t, m in queue if t > frame]
+        self.delivered += len(due)
+        return tuple(due)

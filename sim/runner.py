@@ -1,0 +1,191 @@
+"""Load player modules and play them on field2d: the engine behind ``actionkit run``.
+
+A player module is plain Python: its docstring describes it (printed when it loads) and
+it defines ``make_root(info: RobotInfo) -> Action``, called once per robot so robots
+never share action state. ``load_player`` takes a file path (``players/ball_chaser.py``)
+or a dotted module name (``players.ball_chaser``).
+"""
+
+from __future__ import annotations
+
+import importlib
+import importlib.util
+import math
+import sys
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import ModuleType
+from typing import Any, Optional
+
+from actionkit import Action
+from skills.robot import FRAME_RATE, Robot, RobotInfo
+
+from .field2d import Field2D, FieldSpec, GameReferee
+from .radio import Radio, RadioConfig
+from .trace import TraceWriter
+
+__all__ = [
+    "MatchResult", "PlayerError", "PlayerModule", "build_world", "load_player", "play", "start_poses",
+]
+
+
+class PlayerError(Exception):
+    """A player module could not be loaded or does not follow the player contract."""
+
+
+@dataclass
+class PlayerModule:
+    """A loaded player: its name, docstring and ``make_root`` factory."""
+
+    name: str
+    doc: str
+    make_root: Callable[[RobotInfo], Action]
+    module: ModuleType
+
+
+def load_player(spec: str) -> PlayerModule:
+    """Import a player from a path or a dotted name and check its ``make_root``."""
+    path = Path(spec)
+    try:
+        if spec.endswith(".py") or path.exists():
+            if not path.is_file():
+                raise PlayerError(f"player {spec!r}: no such file")
+            name = f"actionkit_player_{path.stem}"
+            mod_spec = importlib.util.spec_from_file_location(name, path)
+            if mod_spec is None or mod_spec.loader is None:
+                raise PlayerError(f"player {spec!r}: cannot be imported as a module")
+            module = importlib.util.module_from_spec(mod_spec)
+            sys.modules[name] = module
+            mod_spec.loader.exec_module(module)
+            label = path.stem
+        else:
+            module = importlib.import_module(spec)
+            label = spec.rsplit(".", 1)[-1]
+    except PlayerError:
+        raise
+    except ImportError as exc:
+        raise PlayerError(f"player {spec!r}: cannot import it ({exc})") from exc
+    except Exception as exc:
+        raise PlayerError(f"player {spec!r}: importing it raised {type(exc).__name__}: {exc}") from exc
+    make_root = getattr(module, "make_root", None)
+    if not callable(make_root):
+        raise PlayerError(
+            f"player {spec!r} defines no make_root(info) function; add one that returns a "
+            "fresh root Action for each robot"
+        )
+    return PlayerModule(label, (module.__doc__ or "").strip(), make_root, module)
+
+
+def start_poses(team: int, n: int, spec: FieldSpec) -> list[tuple[float, float, float]]:
+    """Kick-off poses: team 0 in its own half facing +x, team 1 mirrored."""
+    side = -1.0 if team == 0 else 1.0
+    poses = []
+    for i in range(n):
+        x = side * (spec.length / 2 - 0.4) if i == 0 else side * (0.6 + 0.5 * ((i - 1) // 2))
+        y = 0.0 if i == 0 else (0.6 if i % 2 else -0.6) * (1 + (i - 1) // 2) * 0.8
+        poses.append((x, y, 0.0 if team == 0 else math.pi))
+    return poses
+
+
+@dataclass
+class MatchResult:
+    """What a run did: frames, wall time, score, per-robot stats."""
+
+    frames: int
+    seconds: float
+    wall_time: float
+    score: list[int]
+    robots: list[dict[str, Any]] = field(default_factory=list)
+    events: list[tuple[int, str]] = field(default_factory=list)
+
+    @property
+    def realtime_factor(self) -> float:
+        return self.seconds / self.wall_time if self.wall_time > 0 else math.inf
+
+
+def _make(player: PlayerModule, info: RobotInfo) -> Action:
+    root = player.make_root(info)
+    if not isinstance(root, Action):
+        raise PlayerError(
+            f"player {player.name}: make_root returned {root!r}, not an Action instance"
+        )
+    return root
+
+
+def build_world(
+    team: PlayerModule,
+    robots: int = 1,
+    opponents: Optional[PlayerModule] = None,
+    opponent_count: int = 0,
+    *,
+    seed: int = 0,
+    spec: FieldSpec = FieldSpec(),
+    radio: RadioConfig = RadioConfig(),
+    task: str = "game",
+) -> Field2D:
+    """A field with ``robots`` of ``team`` (team 0) and ``opponent_count`` of ``opponents``."""
+    if robots < 1:
+        raise ValueError(f"robots={robots}: at least one robot must play")
+    referee: Any = GameReferee() if task == "game" else None
+    world = Field2D(spec, seed=seed, radio=Radio(radio, seed=seed + 1), referee=None)
+    number = 1
+    sides = [(0, team, robots)]
+    if opponents is not None and opponent_count:
+        sides.append((1, opponents, opponent_count))
+    for side, player, count in sides:
+        for index, pose in enumerate(start_poses(side, count, spec)):
+            info = RobotInfo(number, side, index, count, spec.length, spec.width, spec.goal_width)
+            controller = Robot(_make(player, info), number, side, name=f"{player.name}{number}")
+            world.add_robot(number, side, pose, controller)
+            number += 1
+    if referee is not None:
+        world.referee = referee
+        referee.attach(world)
+    return world
+
+
+def play(
+    world: Field2D,
+    seconds: float,
+    *,
+    trace: Optional[str] = None,
+    players: Optional[dict[int, str]] = None,
+    progress: Optional[Callable[[int, int], None]] = None,
+) -> MatchResult:
+    """Run ``world`` for ``seconds`` of game time; write a trace if asked."""
+    frames = max(1, int(round(seconds * FRAME_RATE)))
+    writer = TraceWriter(trace, world, players or {}) if trace else None
+    if writer is not None:
+        world.observers.append(writer)
+    events: list[tuple[int, str]] = []
+    walked = {r.number: 0.0 for r in world.robots}
+    last = {r.number: r.pose for r in world.robots}
+    start = time.perf_counter()
+    try:
+        for i in range(frames):
+            world.step()
+            for r in world.robots:
+                x, y, _ = r.pose
+                lx, ly, _ = last[r.number]
+                walked[r.number] += math.hypot(x - lx, y - ly)
+                last[r.number] = r.pose
+            if world.events:
+                events.extend((world.frame, e) for e in world.events)
+            if progress is not None and i % 30 == 0:
+                progress(i, frames)
+    finally:
+        wall = time.perf_counter() - start
+        if writer is not None:
+            writer.close()
+            world.observers.remove(writer)
+    score = list(world.referee.score) if isinstance(world.referee, GameReferee) else [0, 0]
+    stats = []
+    for r in world.robots:
+        c = world.controllers.get(r.number)
+        stats.append({"number": r.number, "team": r.team, "name": c.name if c else "",
+                      "walked_m": walked[r.number], "path": c.brain.active_path() if c else ""})
+        if c is not None:
+            c.close()
+    return MatchResult(frames, frames / FRAME_RATE, wall, score, stats, events)

@@ -1,0 +1,86 @@
+"""Finding and chasing the ball: head tracking, a scan, and the seed's scaled turn.
+
+``ChaseBall`` walks at the ball turning by ``heading * TURN_ADJUSTMENT`` (the seed's
+Elliptical-walk turn formula, turnCCW = alpha * TA, 2.3), slows linearly inside
+``SLOWDOWN_DISTANCE`` and stands in front of the ball inside ``STOP_DISTANCE``.
+``FindBall`` sweeps the head and, after a while, turns the body toward where the ball
+was last seen.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Optional
+
+from actionkit import Action
+
+from .contract import Command, Percept
+
+__all__ = [
+    "STOP_DISTANCE",
+    "TURN_ADJUSTMENT",
+    "ChaseBall",
+    "FindBall",
+    "look_at_ball",
+]
+
+BALL_RADIUS = 0.042  # m
+TURN_ADJUSTMENT = 2.0  # 1/s: turn rate per radian of ball heading (seed 2.3, TA)
+SLOWDOWN_DISTANCE = 0.60  # m from the body centre: start slowing down
+STOP_DISTANCE = 0.24  # m from the body centre: ball ~5 cm from the chest, stand
+SCAN_PERIOD = 2.0  # s per head sweep
+SCAN_PAN = 1.3  # rad either side
+SCAN_TILT = -0.35  # rad: look at the carpet 0.5 - 3 m ahead
+TURN_AFTER = 30  # frames of scanning before the body turns too
+SEARCH_TURN = 1.2  # rad/s
+
+
+def look_at_ball(command: Command, percept: Percept) -> None:
+    """Point the head at the world model's ball."""
+    ball = percept.ball
+    limits = command.limits
+    ahead = max(ball.x - limits.camera_forward, 0.02)
+    tilt = -math.atan2(limits.camera_height - BALL_RADIUS, math.hypot(ahead, ball.y))
+    pan = math.atan2(ball.y, ahead)
+    command.head(pan, tilt)
+
+
+class ChaseBall(Action):
+    """Walk to the ball and stand in front of it, head on the ball."""
+
+    def decideNextAction(self) -> Optional[Action]:
+        percept: Percept = self.frame.percept
+        command: Command = self.frame.command
+        ball = percept.ball
+        look_at_ball(command, percept)
+        limits = command.limits
+        turn = ball.heading * TURN_ADJUSTMENT
+        if ball.distance < STOP_DISTANCE:
+            command.walk(0.0, 0.0, turn if abs(ball.heading) > 0.2 else 0.0)
+            return None
+        scale = min(1.0, (ball.distance - STOP_DISTANCE) / (SLOWDOWN_DISTANCE - STOP_DISTANCE))
+        forward = limits.max_forward * max(0.15, scale) * max(0.0, math.cos(ball.heading)) ** 2
+        command.walk(forward, 0.0, turn)
+        return None
+
+
+class FindBall(Action):
+    """Sweep the head for the ball; after ``TURN_AFTER`` frames also turn on the spot."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.direction = 1.0
+
+    def beginAction(self) -> None:
+        ball = self.frame.percept.ball
+        self.direction = 1.0 if ball.heading >= 0 else -1.0
+
+    def decideNextAction(self) -> Optional[Action]:
+        command: Command = self.frame.command
+        t = self.counter / 30.0
+        command.head(self.direction * SCAN_PAN * math.sin(2 * math.pi * t / SCAN_PERIOD), SCAN_TILT)
+        if self.counter > TURN_AFTER:
+            command.walk(0.0, 0.0, self.direction * SEARCH_TURN)
+        else:
+            command.walk(0.0, 0.0, 0.0)
+        return None

@@ -1,0 +1,318 @@
+"""The robot contract: one immutable :class:`Percept` in, one validated :class:`Command` out.
+
+Every skill reads ``self.frame.percept`` and writes ``self.frame.command``; field2d,
+MuJoCo and a real robot all implement this contract. Units are SI: metres, seconds,
+radians, counter-clockwise positive; the robot's own frame has x forward and y left.
+
+Command validation, per field (documented behaviour, tested):
+
+=================  ==============================  ===================================
+field              NaN / infinity / wrong type     finite but out of range
+=================  ==============================  ===================================
+walk forward/left  CommandError naming the field   clamped to the robot's limits
+walk turn          CommandError                    clamped
+head pan/tilt      CommandError                    clamped to the joint limits
+mouth              CommandError                    clamped to [0, mouth_open_max]
+special action     CommandError (unknown name)     -
+indicator          CommandError (unknown name)     value clamped to [0, 1]
+radio message      CommandError (not JSON-able)    CommandError (payload over the limit,
+                                                   or too many messages this frame)
+=================  ==============================  ===================================
+
+A frame in which nothing is commanded freezes the robot: it stops walking and holds head
+and mouth where they are (the seed's default action, 3.3.2). A special action takes the
+legs: a walk set in the same frame is ignored while it runs.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+from typing import Any, NamedTuple, Optional
+
+__all__ = [
+    "ERS7",
+    "SPECIAL_ACTIONS",
+    "BallPercept",
+    "Command",
+    "CommandError",
+    "Percept",
+    "Pose",
+    "RadioMessage",
+    "RobotLimits",
+    "RobotSeen",
+]
+
+SPECIAL_ACTIONS = ("forward_kick", "upenn_left", "upenn_right", "release")
+"""Special actions a Command may request (seed 4.3.1.6-4.3.1.8 kicks, and releasing a held ball)."""
+
+
+class CommandError(ValueError):
+    """A command field got a value that cannot be clamped (NaN, infinity, unknown name...)."""
+
+
+@dataclass(frozen=True)
+class RobotLimits:
+    """What a robot can do; commands are clamped to these. Defaults: a Sony ERS-7."""
+
+    max_forward: float = 0.34  # m/s, the seed's Elliptical walk top speed (issue 3)
+    max_backward: float = 0.20  # m/s
+    max_left: float = 0.20  # m/s, sideways either way
+    max_turn: float = 2.0  # rad/s, either way
+    pan_limit: float = 1.62  # rad, ERS-7 head pan +-93 deg
+    tilt_min: float = -1.40  # rad, head fully down (~ -80 deg)
+    tilt_max: float = 0.05  # rad, head up
+    mouth_open_max: float = 0.96  # rad, ERS-7 jaw ~55 deg
+    camera_height: float = 0.20  # m above the carpet, standing
+    camera_forward: float = 0.17  # m ahead of the body centre
+    radio_payload: int = 256  # bytes of JSON per message
+    radio_messages: int = 4  # messages per frame
+    indicators: tuple[str, ...] = field(default=("face", "back_front", "back_rear", "tail"))
+
+
+ERS7 = RobotLimits()
+
+
+class Pose(NamedTuple):
+    """Own pose on the field with its uncertainty (standard deviations)."""
+
+    x: float
+    y: float
+    theta: float
+    sd_xy: float = 0.0
+    sd_theta: float = 0.0
+
+
+class BallPercept(NamedTuple):
+    """The world model's ball: ``seen`` this frame, estimate in the robot frame and on the field.
+
+    ``heading`` is the bearing from the robot's nose, ``x``/``y`` the robot-frame
+    position, ``vx``/``vy`` the robot-frame velocity; ``confidence`` is in [0, 1] and
+    decays while the ball is unseen.
+    """
+
+    seen: bool
+    distance: float
+    heading: float
+    x: float
+    y: float
+    vx: float
+    vy: float
+    confidence: float
+    field_x: float
+    field_y: float
+
+
+NO_BALL = BallPercept(False, math.inf, 0.0, math.inf, 0.0, 0.0, 0.0, 0.0, math.nan, math.nan)
+
+
+class RobotSeen(NamedTuple):
+    """Another robot as the world model has it: field position, bearing, confidence."""
+
+    number: int
+    x: float
+    y: float
+    distance: float
+    heading: float
+    confidence: float
+
+
+class RadioMessage(NamedTuple):
+    """A message received this frame: sender's robot number, payload, frame it was sent."""
+
+    sender: int
+    payload: Any
+    sent_frame: int
+
+
+class Percept(NamedTuple):
+    """Everything one robot knows at one frame. Immutable."""
+
+    frame: int
+    time: float
+    ball: BallPercept
+    pose: Pose
+    teammates: tuple[RobotSeen, ...]
+    opponents: tuple[RobotSeen, ...]
+    head_pan: float
+    head_tilt: float
+    mouth: float
+    chin: bool
+    infrared: float
+    leg_load: float
+    step_phase: float
+    fallen: bool
+    radio: tuple[RadioMessage, ...]
+    special: Optional[str]
+
+
+def _finite(name: str, value: object) -> float:
+    try:
+        v = float(value)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        raise CommandError(f"command {name}={value!r}: must be a number") from None
+    if not math.isfinite(v):
+        raise CommandError(f"command {name}={value!r}: must be finite (NaN and infinity are rejected)")
+    return v
+
+
+def _clamp(v: float, lo: float, hi: float) -> float:
+    return lo if v < lo else hi if v > hi else v
+
+
+class Command:
+    """This frame's orders for one robot; every setter validates (see the module table).
+
+    >>> c = Command()
+    >>> c.walk(1.0, 0.0, 0.2)          # forward clamped to 0.34 m/s
+    >>> c.forward
+    0.34
+    """
+
+    __slots__ = (
+        "_forward", "_indicators", "_left", "_limits", "_messages", "_mouth", "_pan",
+        "_special", "_tilt", "_turn",
+    )
+
+    def __init__(self, limits: RobotLimits = ERS7) -> None:
+        self._limits = limits
+        self._forward: Optional[float] = None
+        self._left = 0.0
+        self._turn = 0.0
+        self._special: Optional[str] = None
+        self._pan: Optional[float] = None
+        self._tilt: Optional[float] = None
+        self._mouth: Optional[float] = None
+        self._indicators: Optional[dict[str, float]] = None
+        self._messages: Optional[list[Any]] = None
+
+    # ----- setters --------------------------------------------------------------------
+    def walk(self, forward: float = 0.0, left: float = 0.0, turn: float = 0.0) -> None:
+        """Walk at (forward, left) m/s and turn rad/s, each clamped to the limits."""
+        lim = self._limits
+        self._forward = _clamp(_finite("walk.forward", forward), -lim.max_backward, lim.max_forward)
+        self._left = _clamp(_finite("walk.left", left), -lim.max_left, lim.max_left)
+        self._turn = _clamp(_finite("walk.turn", turn), -lim.max_turn, lim.max_turn)
+
+    def special_action(self, name: str) -> None:
+        """Start a special action (a kick, or releasing the ball); it takes the legs."""
+        if name not in SPECIAL_ACTIONS:
+            raise CommandError(
+                f"command special_action={name!r}: unknown; use one of {', '.join(SPECIAL_ACTIONS)}"
+            )
+        self._special = name
+
+    def head(self, pan: float, tilt: float) -> None:
+        """Point the head: pan (left +) and tilt (up +) in radians, clamped to the joints."""
+        lim = self._limits
+        self._pan = _clamp(_finite("head.pan", pan), -lim.pan_limit, lim.pan_limit)
+        self._tilt = _clamp(_finite("head.tilt", tilt), lim.tilt_min, lim.tilt_max)
+
+    def mouth(self, angle: float) -> None:
+        """Open the mouth to ``angle`` rad (0 closed), clamped to [0, mouth_open_max]."""
+        self._mouth = _clamp(_finite("mouth", angle), 0.0, self._limits.mouth_open_max)
+
+    def indicator(self, name: str, value: float) -> None:
+        """Set an LED group to ``value`` in [0, 1] (clamped)."""
+        if name not in self._limits.indicators:
+            raise CommandError(
+                f"command indicator {name!r}: unknown; use one of {', '.join(self._limits.indicators)}"
+            )
+        if self._indicators is None:
+            self._indicators = {}
+        self._indicators[name] = _clamp(_finite(f"indicator.{name}", value), 0.0, 1.0)
+
+    def say(self, payload: Any) -> None:
+        """Broadcast ``payload`` (JSON-serialisable, at most ``radio_payload`` bytes) to the team."""
+        lim = self._limits
+        try:
+            size = len(json.dumps(payload, separators=(",", ":")).encode())
+        except (TypeError, ValueError) as exc:
+            raise CommandError(f"command radio message {payload!r}: not JSON-serialisable ({exc})") from None
+        if size > lim.radio_payload:
+            raise CommandError(
+                f"command radio message of {size} bytes: over the {lim.radio_payload}-byte payload "
+                "limit; send less (ids instead of names, fewer digits)"
+            )
+        if self._messages is None:
+            self._messages = []
+        if len(self._messages) >= lim.radio_messages:
+            raise CommandError(
+                f"command radio: more than {lim.radio_messages} messages in one frame; merge them"
+            )
+        self._messages.append(payload)
+
+    # ----- read side (for simulators and robots) ---------------------------------------
+    @property
+    def limits(self) -> RobotLimits:
+        return self._limits
+
+    @property
+    def commanded_walk(self) -> bool:
+        """True if ``walk`` was called this frame."""
+        return self._forward is not None
+
+    @property
+    def forward(self) -> float:
+        return self._forward if self._forward is not None else 0.0
+
+    @property
+    def left(self) -> float:
+        return self._left
+
+    @property
+    def turn(self) -> float:
+        return self._turn
+
+    @property
+    def special(self) -> Optional[str]:
+        return self._special
+
+    @property
+    def pan(self) -> Optional[float]:
+        return self._pan
+
+    @property
+    def tilt(self) -> Optional[float]:
+        return self._tilt
+
+    @property
+    def mouth_angle(self) -> Optional[float]:
+        return self._mouth
+
+    @property
+    def indicators(self) -> dict[str, float]:
+        return dict(self._indicators) if self._indicators else {}
+
+    @property
+    def messages(self) -> list[Any]:
+        return list(self._messages) if self._messages else []
+
+    @property
+    def empty(self) -> bool:
+        """True if nothing at all was commanded (the robot freezes)."""
+        return (
+            self._forward is None and self._special is None and self._pan is None
+            and self._mouth is None and not self._indicators and not self._messages
+        )
+
+    def as_dict(self) -> dict[str, Any]:
+        """The commanded fields only, for traces and logs."""
+        out: dict[str, Any] = {}
+        if self._forward is not None:
+            out["walk"] = [round(self._forward, 4), round(self._left, 4), round(self._turn, 4)]
+        if self._special is not None:
+            out["special"] = self._special
+        if self._pan is not None:
+            out["head"] = [round(self._pan, 4), round(self._tilt or 0.0, 4)]
+        if self._mouth is not None:
+            out["mouth"] = round(self._mouth, 4)
+        if self._indicators:
+            out["indicators"] = dict(self._indicators)
+        if self._messages:
+            out["radio"] = list(self._messages)
+        return out
+
+    def __repr__(self) -> str:
+        return f"Command({self.as_dict()})"

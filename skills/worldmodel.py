@@ -1,0 +1,252 @@
+"""The robot-side world model: raw :class:`Sensors` in, an immutable Percept out.
+
+Ball: a filter in the robot's own frame. Odometry moves the estimate each frame, the
+estimate rolls on with its velocity, a sighting is fused by its variance, and the
+confidence decays while the ball is unseen (time constant ``BALL_CONFIDENCE_TAU``). A
+teammate's shared ball (the seed's "wireless ball", 4.4.4) replaces ours when its
+confidence, aged by the radio delay, beats ours by ``SHARED_BALL_MARGIN``.
+
+Teammates come from their shared reports (pose, aged); opponents from camera sightings,
+kept as tracks whose confidence decays.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple, Optional
+
+from .contract import NO_BALL, BallPercept, Percept, Pose, RadioMessage, RobotSeen
+
+__all__ = [
+    "BALL_CONFIDENCE_TAU",
+    "SHARED_BALL_MARGIN",
+    "WM_KEY",
+    "BallSighting",
+    "RobotSighting",
+    "Sensors",
+    "WorldModel",
+]
+
+BALL_CONFIDENCE_TAU = 1.5  # s: unseen-ball confidence falls to 1/e in 1.5 s (~1 s half-life)
+SHARED_BALL_MARGIN = 0.1  # a teammate's ball must be this much more confident to win
+SHARED_BALL_TRUST = 0.9  # a shared ball counts a little less than our own sighting
+BALL_PROCESS_NOISE = 0.05  # m^2/s: how fast the unseen ball's variance grows
+BALL_VELOCITY_GAIN = 0.08  # alpha-beta filter's beta: velocity follows position errors slowly
+BALL_VELOCITY_TAU = 0.8  # s: an unseen ball's estimated velocity dies away (it rolls to a stop)
+BALL_MAX_SPEED = 3.0  # m/s: faster estimates are noise
+OBSTACLE_CONFIDENCE_TAU = 2.0  # s, for remembered robots
+OBSTACLE_GATE = 0.4  # m: a sighting this close to a track updates it
+WM_KEY = "wm"  # radio payload key of world-model reports
+
+
+class BallSighting(NamedTuple):
+    """One camera sighting of the ball: range and bearing with their standard deviations."""
+
+    distance: float
+    heading: float
+    sd_distance: float
+    sd_heading: float
+
+
+class RobotSighting(NamedTuple):
+    """A robot seen by the camera: its number if known (-1 if not), team flag, range, bearing."""
+
+    number: int
+    teammate: bool
+    distance: float
+    heading: float
+
+
+class Sensors(NamedTuple):
+    """Raw readings of one frame, from a simulator or a robot's drivers."""
+
+    frame: int
+    time: float
+    ball: Optional[BallSighting]
+    robots: tuple[RobotSighting, ...]
+    odometry: tuple[float, float, float]  # (dx, dy, dtheta) since last frame, robot frame
+    pose: Pose  # localisation estimate with its uncertainty
+    head_pan: float
+    head_tilt: float
+    mouth: float
+    chin: bool
+    infrared: float
+    leg_load: float
+    step_phase: float
+    fallen: bool
+    radio: tuple[RadioMessage, ...]
+    special: Optional[str]
+
+
+class _Track:
+    __slots__ = ("conf", "number", "x", "y")
+
+    def __init__(self, number: int, x: float, y: float, conf: float) -> None:
+        self.number, self.x, self.y, self.conf = number, x, y, conf
+
+
+class WorldModel:
+    """Fuses one robot's sensors and its teammates' reports into Percepts."""
+
+    def __init__(self, number: int) -> None:
+        self.number = number
+        self._bx = self._by = self._vx = self._vy = 0.0
+        self._var = math.inf
+        self._conf = 0.0
+        self._seen = False
+        self._time: Optional[float] = None
+        self._teammates: dict[int, tuple[float, float, float, float]] = {}  # n -> x, y, conf, t
+        self._opponents: list[_Track] = []
+        self._pose = Pose(0.0, 0.0, 0.0)
+
+    # ----- reports for teammates ------------------------------------------------------
+    def report(self, frame: int) -> dict[str, list[float]]:
+        """This robot's pose and field ball with confidence, for the radio (~60 bytes)."""
+        p = self._pose
+        fx, fy = self._ball_field()
+        ball = [round(fx, 3), round(fy, 3)] if self._conf > 0 else [0.0, 0.0]
+        return {WM_KEY: [round(p.x, 3), round(p.y, 3), round(p.theta, 3), *ball,
+                         round(self._conf, 3), frame]}
+
+    # ----- the per-frame update ----------------------------------------------------------
+    def update(self, s: Sensors, frame_time: float) -> Percept:
+        """Fold one frame of sensors in; ``frame_time`` is the behaviour period (s)."""
+        dt = frame_time if self._time is None else max(s.time - self._time, 0.0)
+        self._time = s.time
+        self._pose = s.pose
+        self._move_ball(s.odometry, dt)
+        sighting = s.ball
+        if sighting is not None:
+            self._fuse(sighting, dt)
+        else:
+            self._seen = False
+            self._conf *= math.exp(-dt / BALL_CONFIDENCE_TAU)
+        user_radio = self._read_radio(s, frame_time) if s.radio else ()
+        self._see_robots(s.robots, s.pose, dt)
+        return Percept(
+            s.frame, s.time, self._ball_percept(), s.pose, self._teammate_list(s.pose, s.time),
+            self._opponent_list(s.pose), s.head_pan, s.head_tilt, s.mouth, s.chin, s.infrared,
+            s.leg_load, s.step_phase, s.fallen, user_radio, s.special,
+        )
+
+    def _move_ball(self, odometry: tuple[float, float, float], dt: float) -> None:
+        if self._var == math.inf:
+            return
+        dx, dy, dth = odometry
+        c, sn = math.cos(dth), math.sin(dth)
+        x = self._bx - dx + self._vx * dt
+        y = self._by - dy + self._vy * dt
+        self._bx, self._by = c * x + sn * y, -sn * x + c * y
+        keep = math.exp(-dt / BALL_VELOCITY_TAU)
+        vx, vy = self._vx * keep, self._vy * keep
+        self._vx, self._vy = c * vx + sn * vy, -sn * vx + c * vy
+        self._var += BALL_PROCESS_NOISE * dt
+
+    def _fuse(self, b: BallSighting, dt: float) -> None:
+        zx, zy = b.distance * math.cos(b.heading), b.distance * math.sin(b.heading)
+        r = b.sd_distance ** 2 + (b.distance * b.sd_heading) ** 2 + 1e-6
+        if self._conf < 0.05 or self._var == math.inf:
+            self._bx, self._by, self._vx, self._vy, self._var = zx, zy, 0.0, 0.0, r
+        else:
+            k = self._var / (self._var + r)
+            ex, ey = zx - self._bx, zy - self._by
+            self._bx += k * ex
+            self._by += k * ey
+            if dt > 0:
+                g = BALL_VELOCITY_GAIN * k / dt
+                vx, vy = self._vx + g * ex, self._vy + g * ey
+                speed = math.hypot(vx, vy)
+                if speed > BALL_MAX_SPEED:
+                    vx, vy = vx * BALL_MAX_SPEED / speed, vy * BALL_MAX_SPEED / speed
+                self._vx, self._vy = vx, vy
+            self._var *= 1.0 - k
+        self._seen = True
+        self._conf = 1.0
+
+    def _read_radio(self, s: Sensors, frame_time: float) -> tuple[RadioMessage, ...]:
+        user = []
+        for msg in s.radio:
+            payload = msg.payload
+            if isinstance(payload, dict) and WM_KEY in payload:
+                self._merge_report(msg.sender, payload[WM_KEY], s, frame_time)
+            else:
+                user.append(msg)
+        return tuple(user)
+
+    def _merge_report(self, sender: int, r: object, s: Sensors, frame_time: float) -> None:
+        try:
+            x, y, _th, bx, by, conf, sent = (float(v) for v in r)  # type: ignore[attr-defined]
+        except (TypeError, ValueError):
+            return  # a malformed report is ignored, never fatal
+        age = max(s.frame - sent, 0.0) * frame_time
+        self._teammates[sender] = (x, y, math.exp(-age / OBSTACLE_CONFIDENCE_TAU), s.time)
+        shared = conf * SHARED_BALL_TRUST * math.exp(-age / BALL_CONFIDENCE_TAU)
+        if shared > self._conf + SHARED_BALL_MARGIN:
+            p = self._pose
+            c, s = math.cos(p.theta), math.sin(p.theta)
+            ex, ey = bx - p.x, by - p.y
+            self._bx, self._by = c * ex + s * ey, -s * ex + c * ey
+            self._vx = self._vy = 0.0
+            self._var = 0.1 + p.sd_xy ** 2
+            self._conf = shared
+
+    def _see_robots(self, robots: tuple[RobotSighting, ...], pose: Pose, dt: float) -> None:
+        decay = math.exp(-dt / OBSTACLE_CONFIDENCE_TAU)
+        tracks = self._opponents
+        for t in tracks:
+            t.conf *= decay
+        if robots:
+            c, s = math.cos(pose.theta), math.sin(pose.theta)
+            for r in robots:
+                if r.teammate:
+                    continue
+                lx, ly = r.distance * math.cos(r.heading), r.distance * math.sin(r.heading)
+                fx, fy = pose.x + c * lx - s * ly, pose.y + s * lx + c * ly
+                best = None
+                best_d = OBSTACLE_GATE
+                for t in tracks:
+                    d = math.hypot(t.x - fx, t.y - fy)
+                    if d < best_d:
+                        best, best_d = t, d
+                if best is None:
+                    tracks.append(_Track(r.number, fx, fy, 1.0))
+                else:
+                    best.x, best.y, best.conf = fx, fy, 1.0
+        if tracks:
+            self._opponents = [t for t in tracks if t.conf > 0.05]
+
+    # ----- percept pieces ---------------------------------------------------------------
+    def _ball_field(self) -> tuple[float, float]:
+        p = self._pose
+        c, s = math.cos(p.theta), math.sin(p.theta)
+        return p.x + c * self._bx - s * self._by, p.y + s * self._bx + c * self._by
+
+    def _ball_percept(self) -> BallPercept:
+        if self._conf <= 0.0 or self._var == math.inf:
+            return NO_BALL
+        x, y = self._bx, self._by
+        fx, fy = self._ball_field()
+        return BallPercept(self._seen, math.hypot(x, y), math.atan2(y, x), x, y, self._vx,
+                           self._vy, self._conf, fx, fy)
+
+    def _teammate_list(self, pose: Pose, now: float) -> tuple[RobotSeen, ...]:
+        if not self._teammates:
+            return ()
+        return tuple(
+            _seen(n, x, y, conf * math.exp(-(now - t) / OBSTACLE_CONFIDENCE_TAU), pose)
+            for n, (x, y, conf, t) in sorted(self._teammates.items())
+        )
+
+    def _opponent_list(self, pose: Pose) -> tuple[RobotSeen, ...]:
+        if not self._opponents:
+            return ()
+        seen = [_seen(t.number, t.x, t.y, t.conf, pose) for t in self._opponents]
+        seen.sort(key=lambda r: r.distance)
+        return tuple(seen)
+
+
+def _seen(number: int, x: float, y: float, conf: float, pose: Pose) -> RobotSeen:
+    dx, dy = x - pose.x, y - pose.y
+    heading = math.atan2(dy, dx) - pose.theta
+    heading = (heading + math.pi) % (2 * math.pi) - math.pi
+    return RobotSeen(number, x, y, math.hypot(dx, dy), heading, conf)
