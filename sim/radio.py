@@ -12,7 +12,7 @@ import json
 import random
 from collections import defaultdict
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Optional
 
 from skills.contract import RadioMessage
 
@@ -57,11 +57,16 @@ class Radio:
         """Register robot ``number`` as a member of ``team``."""
         self._teams[number] = team
 
-    def send(self, sender: int, payload: Any, frame: int) -> None:
-        """Broadcast ``payload`` from ``sender`` to its teammates."""
+    def send(self, sender: int, payload: Any, frame: int, size: Optional[int] = None) -> None:
+        """Broadcast ``payload`` from ``sender`` to its teammates.
+
+        ``size`` is the payload's JSON size in bytes if the caller already knows it (a
+        Command measured it when it was said); otherwise it is measured here.
+        """
         if sender not in self._teams:
             raise RadioError(f"radio: robot {sender} has not joined; call join(number, team) first")
-        size = len(json.dumps(payload, separators=(",", ":")).encode())
+        if size is None:
+            size = len(json.dumps(payload, separators=(",", ":")).encode())
         if size > self.config.payload_limit:
             raise RadioError(
                 f"radio: robot {sender}'s message at frame {frame} is {size} bytes, over the "

@@ -4,7 +4,8 @@
 Elliptical-walk turn formula, turnCCW = alpha * TA, 2.3), slows linearly inside
 ``SLOWDOWN_DISTANCE`` and stands in front of the ball inside ``STOP_DISTANCE``.
 ``FindBall`` sweeps the head and, after a while, turns the body toward where the ball
-was last seen.
+was last seen; after a whole turn without it, walks toward the field centre (a ball at
+the far corner is beyond the camera's range) and turns again.
 """
 
 from __future__ import annotations
@@ -33,6 +34,8 @@ SCAN_PAN = 1.3  # rad either side
 SCAN_TILT = -0.35  # rad: look at the carpet 0.5 - 3 m ahead
 TURN_AFTER = 30  # frames of scanning before the body turns too
 SEARCH_TURN = 1.2  # rad/s
+ROAM_AFTER = TURN_AFTER + 180  # frames: after a full turn without the ball, walk to the centre
+ROAM_FRAMES = 90  # frames of walking before turning on the spot again
 
 
 def look_at_ball(command: Command, percept: Percept) -> None:
@@ -79,7 +82,14 @@ class FindBall(Action):
         command: Command = self.frame.command
         t = self.counter / 30.0
         command.head(self.direction * SCAN_PAN * math.sin(2 * math.pi * t / SCAN_PERIOD), SCAN_TILT)
-        if self.counter > TURN_AFTER:
+        k = self.counter
+        if k > ROAM_AFTER and (k - ROAM_AFTER) % (ROAM_FRAMES + 180) < ROAM_FRAMES:
+            pose = self.frame.percept.pose
+            bearing = math.atan2(-pose.y, -pose.x) - pose.theta
+            bearing = (bearing + math.pi) % (2 * math.pi) - math.pi
+            forward = command.limits.max_forward * max(0.0, math.cos(bearing))
+            command.walk(forward if math.hypot(pose.x, pose.y) > 0.5 else 0.0, 0.0, 2.0 * bearing)
+        elif k > TURN_AFTER:
             command.walk(0.0, 0.0, self.direction * SEARCH_TURN)
         else:
             command.walk(0.0, 0.0, 0.0)

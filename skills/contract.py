@@ -174,6 +174,7 @@ class Command:
         "_forward", "_indicators", "_left", "_limits", "_messages", "_mouth", "_pan",
         "_special", "_tilt", "_turn",
     )
+    _messages: Optional[list[tuple[Any, int]]]
 
     def __init__(self, limits: RobotLimits = ERS7) -> None:
         self._limits = limits
@@ -241,9 +242,17 @@ class Command:
             raise CommandError(
                 f"command radio: more than {lim.radio_messages} messages in one frame; merge them"
             )
-        self._messages.append(payload)
+        self._messages.append((payload, size))
 
     # ----- read side (for simulators and robots) ---------------------------------------
+    def actuation(
+        self,
+    ) -> tuple[Optional[str], Optional[tuple[float, float, float]], Optional[float], Optional[float],
+               Optional[float]]:
+        """(special, walk or None, pan, tilt, mouth) in one call, for a simulator's frame loop."""
+        walk = (self._forward, self._left, self._turn) if self._forward is not None else None
+        return self._special, walk, self._pan, self._tilt, self._mouth
+
     @property
     def limits(self) -> RobotLimits:
         return self._limits
@@ -287,6 +296,12 @@ class Command:
 
     @property
     def messages(self) -> list[Any]:
+        """This frame's radio payloads, in the order said."""
+        return [p for p, _ in self._messages] if self._messages else []
+
+    @property
+    def sized_messages(self) -> list[tuple[Any, int]]:
+        """(payload, JSON size in bytes) for each radio message."""
         return list(self._messages) if self._messages else []
 
     @property
@@ -311,7 +326,7 @@ class Command:
         if self._indicators:
             out["indicators"] = dict(self._indicators)
         if self._messages:
-            out["radio"] = list(self._messages)
+            out["radio"] = [p for p, _ in self._messages]
         return out
 
     def __repr__(self) -> str:

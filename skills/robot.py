@@ -21,6 +21,7 @@ __all__ = ["FRAME_RATE", "FRAME_TIME", "SHARE_EVERY", "Robot", "RobotInfo"]
 FRAME_RATE = 30.0  # Hz: one behaviour frame per camera frame on an ERS-7 (seed 3.3.2)
 FRAME_TIME = 1.0 / FRAME_RATE
 SHARE_EVERY = 3  # frames between world-model reports on the radio (10 Hz)
+REPORT_BYTES = 96  # bound on a world-model report's JSON size (7 rounded numbers)
 
 
 class RobotInfo(NamedTuple):
@@ -64,15 +65,15 @@ class Robot:
         self.world = WorldModel(number)
         self.share = share
         self.percept: Any = None
-        self.radio_out: list[Any] = []
+        self.radio_out: list[tuple[Any, int]] = []
 
     def step(self, sensors: Sensors) -> Command:
-        """Run one behaviour frame; ``radio_out`` then holds this frame's outgoing payloads."""
+        """Run one behaviour frame; ``radio_out`` then holds (payload, size) to send."""
         self.percept = percept = self.world.update(sensors, FRAME_TIME)
         command: Command = self.brain.step(percept)
-        out = command.messages
+        out = command.sized_messages
         if self.share and sensors.frame % SHARE_EVERY == 0:
-            out.append(self.world.report(sensors.frame))
+            out.append((self.world.report(sensors.frame), REPORT_BYTES))
         self.radio_out = out
         return command
 

@@ -9,13 +9,13 @@ walk command ramps under acceleration limits and slips by a little noise each fr
 from __future__ import annotations
 
 import math
-import random
 from typing import Optional
 
 import pymunk
 
 from skills.contract import ERS7, Command, RobotLimits
 
+from ..noise import Noise
 from . import params as P
 
 __all__ = ["SimRobot"]
@@ -38,7 +38,7 @@ class SimRobot:
         number: int,
         team: int,
         pose: tuple[float, float, float],
-        rng: random.Random,
+        rng: Noise,
         limits: RobotLimits = ERS7,
     ) -> None:
         self.number = number
@@ -61,6 +61,7 @@ class SimRobot:
         gear.max_force = P.TURN_TORQUE
         space.add(body, shape, control, pivot, gear)
         self.space = space
+        self.hold_filter = pymunk.ShapeFilter(group=self.group)
         self.hold_joint: Optional[pymunk.PivotJoint] = None
         self.hold_y = 0.0
         self.reset(pose)
@@ -93,68 +94,75 @@ class SimRobot:
         if self.hold_joint is not None:
             self.space.remove(self.hold_joint)
             self.hold_joint = None
+        self.sync()
+
+    def sync(self) -> None:
+        """Read the body's pose and turn rate from pymunk once per frame (reads are slow)."""
+        body = self.body
+        p = body.position
+        self.x, self.y = p.x, p.y
+        self.a = a = body.angle
+        self.c, self.s = math.cos(a), math.sin(a)
+        self.w = body.angular_velocity
 
     # ----- geometry ------------------------------------------------------------------------
     @property
     def pose(self) -> tuple[float, float, float]:
-        p = self.body.position
-        return p.x, p.y, self.body.angle
+        """(x, y, theta) at the end of the last frame."""
+        return self.x, self.y, self.a
 
     @property
     def holding(self) -> bool:
         return self.hold_joint is not None
 
     def to_local(self, x: float, y: float) -> tuple[float, float]:
-        """Field point -> robot frame (x forward, y left)."""
-        p = self.body.position
-        a = self.body.angle
-        c, s = math.cos(a), math.sin(a)
-        dx, dy = x - p.x, y - p.y
+        """Field point -> robot frame (x forward, y left), by the last frame's pose."""
+        c, s = self.c, self.s
+        dx, dy = x - self.x, y - self.y
         return c * dx + s * dy, -s * dx + c * dy
 
     # ----- commands ------------------------------------------------------------------------
     def apply(self, command: Optional[Command], dt: float) -> None:
         """Turn one frame's Command into actuator targets (None or empty: freeze)."""
         fwd = left = turn = 0.0
+        pan_target, tilt_target = self.pan, self.tilt
         if command is not None:
-            if command.special is not None and self.special is None:
-                self.special = command.special
+            special, walk, pan, tilt, mouth = command.actuation()
+            if special is not None and self.special is None:
+                self.special = special
                 self.special_frame = 0
-            if command.commanded_walk:
-                fwd, left, turn = command.forward, command.left, command.turn
-            if command.pan is not None:
-                self._pan_target = command.pan
-                self._tilt_target = command.tilt if command.tilt is not None else self.tilt
-            else:
-                self._pan_target, self._tilt_target = self.pan, self.tilt
-            if command.mouth_angle is not None:
-                self.mouth_command = command.mouth_angle
+            if walk is not None:
+                fwd, left, turn = walk
+            if pan is not None:
+                pan_target = pan
+                if tilt is not None:
+                    tilt_target = tilt
+            if mouth is not None:
+                self.mouth_command = mouth
             lights = command.indicators
             if lights:
                 self.indicators.update(lights)
-        else:
-            self._pan_target, self._tilt_target = self.pan, self.tilt
         if self.special is not None or self.fallen:
             fwd = left = turn = 0.0
         elif fwd or left or turn:
             rng = self.rng
-            fwd *= 1.0 + rng.gauss(0.0, P.SLIP_SD)
-            left *= 1.0 + rng.gauss(0.0, P.SLIP_SD)
-            turn += rng.gauss(0.0, P.TURN_DRIFT_SD)
-        self.v_forward = _approach(self.v_forward, fwd, P.ACCEL_FORWARD * dt)
-        self.v_left = _approach(self.v_left, left, P.ACCEL_LEFT * dt)
+            fwd *= 1.0 + rng.gauss(P.SLIP_SD)
+            left *= 1.0 + rng.gauss(P.SLIP_SD)
+            turn += rng.gauss(P.TURN_DRIFT_SD)
+        vf = self.v_forward = _approach(self.v_forward, fwd, P.ACCEL_FORWARD * dt)
+        vl = self.v_left = _approach(self.v_left, left, P.ACCEL_LEFT * dt)
         self.v_turn = _approach(self.v_turn, turn, P.ACCEL_TURN * dt)
-        a = self.body.angle
-        c, s = math.cos(a), math.sin(a)
+        c, s = self.c, self.s
+        # The control body's position is irrelevant: both joints act on velocities only.
         control = self.control
-        control.velocity = (c * self.v_forward - s * self.v_left, s * self.v_forward + c * self.v_left)
+        control.velocity = (c * vf - s * vl, s * vf + c * vl)
         control.angular_velocity = self.v_turn
         # Head and mouth move toward their targets at their joint speeds.
         step = P.HEAD_SPEED * dt
-        new_pan = _approach(self.pan, self._pan_target, step)
+        new_pan = _approach(self.pan, pan_target, step)
         self.pan_rate = (new_pan - self.pan) / dt
         self.pan = new_pan
-        self.tilt = _approach(self.tilt, self._tilt_target, step)
+        self.tilt = _approach(self.tilt, tilt_target, step)
         target = self.mouth_command
         if self.hold_joint is not None and target > P.MOUTH_BLOCKED:
             target = P.MOUTH_BLOCKED  # the ball under the chin stops the jaw (seed 4.3.1.2)
@@ -163,20 +171,20 @@ class SimRobot:
     # ----- after the physics of one frame ----------------------------------------------------
     def after_physics(self, ball: pymunk.Body, dt: float) -> None:
         """Leg load, walk phase, odometry, holding and the special action's progress."""
-        self.control.position = self.body.position  # keep the drag anchor on the body
-        self.control.angle = self.body.angle
+        self.sync()
         self.leg_load = min(1.0, abs(self.pivot.impulse) / (P.TRACTION_FORCE * dt / P.SUBSTEPS))
         walking = self.v_forward or self.v_left or self.v_turn
         if walking:
             self.step_phase = (self.step_phase + dt / P.STEP_PERIOD) % 1.0
-        rng = self.rng
-        k = 1.0 + rng.gauss(0.0, P.ODOMETRY_SD) if walking else 1.0
+        k = 1.0 + self.rng.gauss(P.ODOMETRY_SD) if walking else 1.0
         self.odometry = (self.v_forward * dt * k, self.v_left * dt * k, self.v_turn * dt * k)
         self._update_hold(ball)
         if self.special is not None:
             self._run_special(ball)
 
     def _update_hold(self, ball: pymunk.Body) -> None:
+        if self.hold_joint is None and (self.tilt > P.GRAB_TILT or self.mouth < P.GRAB_MOUTH_MIN):
+            return
         bx, by = ball.position
         lx, ly = self.to_local(bx, by)
         if self.hold_joint is not None:
@@ -199,7 +207,7 @@ class SimRobot:
         self.space.add(joint)
         self.hold_joint = joint
         for shape in ball.shapes:
-            shape.filter = pymunk.ShapeFilter(group=self.group)
+            shape.filter = self.hold_filter
 
     def release(self, ball: pymunk.Body) -> None:
         """Let go of the ball."""
@@ -237,8 +245,8 @@ class SimRobot:
             self.release(ball)
         strength = self.kick_strength(name)
         rng = self.rng
-        error = rng.gauss(0.0, P.KICK_DIRECTION_SD + 0.4 * (1.0 - strength))
-        heading = self.body.angle + direction + error
+        error = rng.gauss(P.KICK_DIRECTION_SD + 0.4 * (1.0 - strength))
+        heading = self.a + direction + error
         v = speed * strength
         vx, vy = self.body.velocity
         ball.velocity = (vx + v * math.cos(heading), vy + v * math.sin(heading))

@@ -10,13 +10,11 @@ sighting misses more often, and is noisier, far away and while the camera turns 
 from __future__ import annotations
 
 import math
-import random
 from typing import Optional
-
-import pymunk
 
 from skills.worldmodel import BallSighting, RobotSighting
 
+from ..noise import Noise
 from . import params as P
 from .body import SimRobot
 
@@ -33,7 +31,7 @@ def _wrap(a: float) -> float:
 
 def camera_blur(robot: SimRobot) -> float:
     """Rad/s of camera rotation beyond the blur onset (0 when steady)."""
-    rate = abs(robot.body.angular_velocity + robot.pan_rate)
+    rate = abs(robot.w + robot.pan_rate)
     return rate - P.BLUR_ONSET if rate > P.BLUR_ONSET else 0.0
 
 
@@ -44,7 +42,7 @@ def _in_view(robot: SimRobot, cx: float, cy: float, x: float, y: float, height: 
     d = math.hypot(dx, dy)
     if d > max_range or d < 1e-6:
         return None
-    if abs(_wrap(math.atan2(dy, dx) - robot.body.angle - robot.pan)) > _HALF_HFOV:
+    if abs(_wrap(math.atan2(dy, dx) - robot.a - robot.pan)) > _HALF_HFOV:
         return None
     # The target's centre seen from the camera: below the axis by its depression angle.
     elevation = -math.atan2(P.CAMERA_HEIGHT - height, d)
@@ -54,12 +52,10 @@ def _in_view(robot: SimRobot, cx: float, cy: float, x: float, y: float, height: 
 
 
 def _camera(robot: SimRobot) -> tuple[float, float]:
-    p = robot.body.position
-    a = robot.body.angle
-    return p.x + P.CAMERA_FORWARD * math.cos(a), p.y + P.CAMERA_FORWARD * math.sin(a)
+    return robot.x + P.CAMERA_FORWARD * robot.c, robot.y + P.CAMERA_FORWARD * robot.s
 
 
-def see_ball(robot: SimRobot, bx: float, by: float, rng: random.Random) -> Optional[BallSighting]:
+def see_ball(robot: SimRobot, bx: float, by: float, rng: Noise) -> Optional[BallSighting]:
     """A noisy sighting of the ball at (bx, by), or None if it is not seen this frame."""
     if robot.hold_joint is not None:
         return None  # under the chin, out of the camera's sight
@@ -71,42 +67,81 @@ def see_ball(robot: SimRobot, bx: float, by: float, rng: random.Random) -> Optio
     miss = P.MISS_BASE + P.MISS_PER_METRE * d_cam + min(0.8, P.BLUR_MISS * blur)
     if rng.random() < miss:
         return None
-    p = robot.body.position
-    dx, dy = bx - p.x, by - p.y
+    dx, dy = bx - robot.x, by - robot.y
     d = math.hypot(dx, dy)
-    heading = _wrap(math.atan2(dy, dx) - robot.body.angle)
+    heading = _wrap(math.atan2(dy, dx) - robot.a)
     a, b, c = P.DIST_SD
     sd_d = a + b * d + c * d * d
     sd_h = P.HEADING_SD[0] + P.HEADING_SD[1] * d + 0.05 * blur
-    return BallSighting(max(0.0, d + rng.gauss(0.0, sd_d)), heading + rng.gauss(0.0, sd_h), sd_d, sd_h)
+    return BallSighting(max(0.0, d + rng.gauss(sd_d)), heading + rng.gauss(sd_h), sd_d, sd_h)
 
 
-def see_robots(robot: SimRobot, others: list[SimRobot], rng: random.Random) -> tuple[RobotSighting, ...]:
+def see_robots(robot: SimRobot, others: list[SimRobot], rng: Noise) -> tuple[RobotSighting, ...]:
     """Noisy sightings of the other robots inside the field of view."""
     cx, cy = _camera(robot)
-    p = robot.body.position
     out = []
     for other in others:
-        q = other.body.position
-        d_cam = _in_view(robot, cx, cy, q.x, q.y, 0.15, P.ROBOT_RANGE)
+        d_cam = _in_view(robot, cx, cy, other.x, other.y, 0.15, P.ROBOT_RANGE)
         if d_cam is None or rng.random() < P.MISS_BASE + P.MISS_PER_METRE * d_cam:
             continue
-        dx, dy = q.x - p.x, q.y - p.y
+        dx, dy = other.x - robot.x, other.y - robot.y
         d = math.hypot(dx, dy)
         sd = 0.03 + 0.05 * d
-        out.append(RobotSighting(-1, other.team == robot.team, max(0.0, d + rng.gauss(0.0, sd)),
-                                 _wrap(math.atan2(dy, dx) - robot.body.angle) + rng.gauss(0.0, 0.03)))
+        out.append(RobotSighting(-1, other.team == robot.team, max(0.0, d + rng.gauss(sd)),
+                                 _wrap(math.atan2(dy, dx) - robot.a) + rng.gauss(0.03)))
     return tuple(out)
 
 
-def infrared(robot: SimRobot, space: pymunk.Space, rng: random.Random) -> float:
-    """Distance along the head's pointing direction to the first obstacle or the carpet."""
-    cx, cy = _camera(robot)
-    direction = robot.body.angle + robot.pan
+def _ray_circle(ox: float, oy: float, dx: float, dy: float, cx: float, cy: float, r: float) -> float:
+    """Distance along the unit ray (ox, oy) + t (dx, dy) to a circle, or inf."""
+    fx, fy = ox - cx, oy - cy
+    b = fx * dx + fy * dy
+    c = fx * fx + fy * fy - r * r
+    disc = b * b - c
+    if disc < 0.0:
+        return math.inf
+    t = -b - math.sqrt(disc)
+    return t if t >= 0.0 else math.inf
+
+
+def infrared(robot: SimRobot, others: list[SimRobot], ball: tuple[float, float],
+             spec: P.FieldSpec, rng: Noise) -> float:
+    """Distance along the head's pointing direction to a wall, a robot, the ball or the carpet.
+
+    Robots count as circles of ``ROBOT_IR_RADIUS``; the ray meets the field's walls (or,
+    through a goal mouth, the goal's back).
+    """
+    ox, oy = _camera(robot)
+    a = robot.a + robot.pan
+    dx, dy = math.cos(a), math.sin(a)
     reach = P.IR_RANGE
     if robot.tilt < -0.05:  # pointing down: the beam meets the carpet
         reach = min(reach, P.CAMERA_HEIGHT / math.tan(-robot.tilt))
-    end = (cx + reach * math.cos(direction), cy + reach * math.sin(direction))
-    hit = space.segment_query_first((cx, cy), end, 0.0, pymunk.ShapeFilter(group=robot.group))
-    d = reach * hit.alpha if hit is not None else reach
-    return min(P.IR_RANGE, max(0.0, d + rng.gauss(0.0, P.IR_SD)))
+    half_l, half_w = spec.length / 2, spec.width / 2
+    if dx > 1e-9:
+        tx = (half_l - ox) / dx
+    elif dx < -1e-9:
+        tx = (-half_l - ox) / dx
+    else:
+        tx = math.inf
+    if dy > 1e-9:
+        ty = (half_w - oy) / dy
+    elif dy < -1e-9:
+        ty = (-half_w - oy) / dy
+    else:
+        ty = math.inf
+    if tx < ty and abs(oy + tx * dy) < spec.goal_width / 2:
+        tx += spec.goal_depth / abs(dx)  # through the goal mouth to the goal's back
+    t = min(reach, tx, ty) if spec.walls else reach
+    for other in others:
+        hit = _ray_circle(ox, oy, dx, dy, other.x, other.y, ROBOT_IR_RADIUS)
+        if hit < t:
+            t = hit
+    if robot.hold_joint is None:
+        hit = _ray_circle(ox, oy, dx, dy, ball[0], ball[1], P.BALL_RADIUS)
+        if hit < t:
+            t = hit
+    return min(P.IR_RANGE, max(0.0, t + rng.gauss(P.IR_SD)))
+
+
+ROBOT_IR_RADIUS = 0.12  # m: a robot's body as the infrared beam sees it

@@ -20,6 +20,7 @@ from skills.contract import ERS7, Command, Pose, RobotLimits
 from skills.robot import Robot
 from skills.worldmodel import Sensors
 
+from ..noise import Noise
 from . import params as P
 from .body import SimRobot
 from .camera import infrared, see_ball, see_robots
@@ -29,6 +30,9 @@ __all__ = ["Field2D", "FieldSpec"]
 FieldSpec = P.FieldSpec
 
 FRAME_TIME = 1.0 / P.FRAME_RATE
+_KEEP = P.POSE_ERROR_KEEP
+_POSE_KICK_XY = P.POSE_SD_XY * math.sqrt(1 - _KEEP * _KEEP)  # keeps the error's sd stationary
+_POSE_KICK_THETA = P.POSE_SD_THETA * math.sqrt(1 - _KEEP * _KEEP)
 
 
 class Field2D:
@@ -56,7 +60,7 @@ class Field2D:
         self.robots: list[SimRobot] = []
         self.controllers: dict[int, Robot] = {}
         self._start: dict[int, tuple[float, float, float]] = {}
-        self._sensor_rng: dict[int, random.Random] = {}
+        self._sensor_rng: dict[int, Noise] = {}
         self.commands: dict[int, Optional[Command]] = {}
         self.radio = radio
         self.referee = referee
@@ -73,6 +77,7 @@ class Field2D:
         roll.max_bias = 0
         roll.max_force = P.BALL_MASS * P.ROLL_DECEL
         space.add(ball, shape, roll)
+        self.bx = self.by = 0.0  # ball position at the end of the last frame
         space.damping = P.BALL_DAMPING  # drag; negligible for robots, which their paws drive
         if referee is not None:
             referee.attach(self)
@@ -107,11 +112,10 @@ class Field2D:
         """Place robot ``number`` of ``team`` at ``pose``; ``controller`` drives it if given."""
         if any(r.number == number for r in self.robots):
             raise ValueError(f"Field2D: robot number {number} is already on the field")
-        rng = random.Random(self.rng.getrandbits(64))
-        robot = SimRobot(self.space, number, team, pose, rng, limits)
+        robot = SimRobot(self.space, number, team, pose, Noise(self.rng.getrandbits(64)), limits)
         self.robots.append(robot)
         self._start[number] = pose
-        self._sensor_rng[number] = random.Random(self.rng.getrandbits(64))
+        self._sensor_rng[number] = Noise(self.rng.getrandbits(64))
         if controller is not None:
             self.controllers[number] = controller
         if self.radio is not None:
@@ -132,6 +136,7 @@ class Field2D:
         self.ball.position = (x, y)
         self.ball.velocity = (vx, vy)
         self.ball.angular_velocity = 0.0
+        self.bx, self.by = x, y
 
     def reset_positions(self) -> None:
         """Robots back to their start poses, ball to the centre (a kick-off or an episode reset)."""
@@ -145,6 +150,7 @@ class Field2D:
     # ----- the frame ---------------------------------------------------------------------
     @property
     def ball_state(self) -> tuple[float, float, float, float]:
+        """Ball (x, y, vx, vy) now."""
         p, v = self.ball.position, self.ball.velocity
         return p.x, p.y, v.x, v.y
 
@@ -158,21 +164,18 @@ class Field2D:
     def sense(self, robot: SimRobot) -> Sensors:
         """This frame's raw sensor readings for ``robot``."""
         rng = self._sensor_rng[robot.number]
-        bx, by = self.ball.position
         others = [r for r in self.robots if r is not robot]
-        x, y, theta = robot.pose
         e = robot.pose_error
-        keep = P.POSE_ERROR_KEEP
-        kick = math.sqrt(1 - keep * keep)
-        e[0] = keep * e[0] + rng.gauss(0.0, P.POSE_SD_XY * kick)
-        e[1] = keep * e[1] + rng.gauss(0.0, P.POSE_SD_XY * kick)
-        e[2] = keep * e[2] + rng.gauss(0.0, P.POSE_SD_THETA * kick)
-        pose = Pose(x + e[0], y + e[1], theta + e[2], P.POSE_SD_XY, P.POSE_SD_THETA)
+        e[0] = _KEEP * e[0] + rng.gauss(_POSE_KICK_XY)
+        e[1] = _KEEP * e[1] + rng.gauss(_POSE_KICK_XY)
+        e[2] = _KEEP * e[2] + rng.gauss(_POSE_KICK_THETA)
+        pose = Pose(robot.x + e[0], robot.y + e[1], robot.a + e[2], P.POSE_SD_XY, P.POSE_SD_THETA)
         radio = self.radio.receive(robot.number, self.frame) if self.radio is not None else ()
         return Sensors(
-            self.frame, self.time, see_ball(robot, bx, by, rng),
+            self.frame, self.time, see_ball(robot, self.bx, self.by, rng),
             see_robots(robot, others, rng) if others else (), robot.odometry, pose,
-            robot.pan, robot.tilt, robot.mouth, robot.chin, infrared(robot, self.space, rng),
+            robot.pan, robot.tilt, robot.mouth, robot.chin,
+            infrared(robot, others, (self.bx, self.by), self.spec, rng),
             robot.leg_load, robot.step_phase, robot.fallen, radio, robot.special,
         )
 
@@ -188,8 +191,8 @@ class Field2D:
             if controller is not None:
                 command: Optional[Command] = controller.step(self.sense(robot))
                 if radio is not None:
-                    for payload in controller.radio_out:
-                        radio.send(robot.number, payload, self.frame)
+                    for payload, size in controller.radio_out:
+                        radio.send(robot.number, payload, self.frame, size)
             else:
                 command = given.get(robot.number)
             self.commands[robot.number] = command
@@ -202,6 +205,7 @@ class Field2D:
         ball = self.ball
         for robot in self.robots:
             robot.after_physics(ball, FRAME_TIME)
+        self.bx, self.by = ball.position
         if self.referee is not None:
             self.referee.after_frame(self)
         for observer in self.observers:
