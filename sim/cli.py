@@ -26,7 +26,8 @@ def _run(args: argparse.Namespace, console: Console) -> int:
         console.print(f"[red]error:[/] {exc}")
         return 2
     for player in filter(None, (team, opponents)):
-        console.print(f"[bold]{player.name}[/]: {player.doc or '(no docstring)'}")
+        console.print(f"[bold]{player.name}[/]: ", end="")
+        console.print(player.doc or "(no docstring)", markup=False, highlight=False, soft_wrap=True)
     radio = RadioConfig(delay=args.radio_delay, loss=args.radio_loss)
     world = build_world(team, args.robots, opponents, args.opponent_robots if opponents else 0,
                         seed=args.seed, radio=radio)
@@ -40,8 +41,9 @@ def _run(args: argparse.Namespace, console: Console) -> int:
         result = play(world, args.seconds, trace=args.trace, players=names)
     table = Table(title=f"field2d, seed {args.seed}: {result.seconds:.0f} s in "
                         f"{result.wall_time:.2f} s ({result.realtime_factor:.0f}x real time)")
-    for column in ("robot", "team", "walked (m)", "active path at the end"):
+    for column in ("robot", "team", "walked (m)"):
         table.add_column(column)
+    table.add_column("active path at the end", overflow="fold")
     for r in result.robots:
         table.add_row(r["name"], str(r["team"]), f"{r['walked_m']:.1f}", r["path"])
     console.print(table)

@@ -68,11 +68,15 @@ class ChaseBall(Action):
 
 
 class FindBall(Action):
-    """Sweep the head for the ball; after ``TURN_AFTER`` frames also turn on the spot."""
+    """Sweep the head for the ball; after ``TURN_AFTER`` frames also turn on the spot.
 
-    def __init__(self) -> None:
-        super().__init__()
+    With ``move_body=False`` only the head searches, and the legs are left to others.
+    """
+
+    def __init__(self, move_body: bool = True, name: Optional[str] = None) -> None:
+        super().__init__(name)
         self.direction = 1.0
+        self.move_body = move_body
 
     def beginAction(self) -> None:
         ball = self.frame.percept.ball
@@ -82,6 +86,8 @@ class FindBall(Action):
         command: Command = self.frame.command
         t = self.counter / 30.0
         command.head(self.direction * SCAN_PAN * math.sin(2 * math.pi * t / SCAN_PERIOD), SCAN_TILT)
+        if not self.move_body:
+            return None
         k = self.counter
         if k > ROAM_AFTER and (k - ROAM_AFTER) % (ROAM_FRAMES + 180) < ROAM_FRAMES:
             pose = self.frame.percept.pose

@@ -46,7 +46,7 @@ class GameReferee:
             self.goal_frames.append((world.frame, team))
             world.events.append(f"goal team {team}")
             world.reset_positions()
-        elif abs(x) > half_l or abs(y) > half_w:
+        elif abs(y) > half_w or (abs(x) > half_l and abs(y) >= spec.goal_width / 2):
             world.events.append("ball out")
             world.place_ball(max(-half_l + 0.2, min(half_l - 0.2, x)),
                              max(-half_w + 0.2, min(half_w - 0.2, y)))

@@ -1,0 +1,91 @@
+"""Goalie: guards its goal line and clears the ball, switching with the seed's hysteresis.
+
+The seed's goalie (rUNSWift 2004, 3.3.5) attacks the ball once it is nearer than 0.30 m
+and goes back to its goal once the ball is farther than 0.70 m. Defending, it stands on
+its goal line between the ball and the goal centre, head on the ball (or sweeping for it).
+Attacking, it walks at the ball and kicks it forward once it is in reach.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Optional
+
+from actionkit import Action, Band
+from skills.chase import ChaseBall, FindBall, look_at_ball
+from skills.contract import Percept
+from skills.positioning import GoToPose
+from skills.robot import RobotInfo
+
+ATTACK_UNDER = 0.30  # m, seed 3.3.5
+DEFEND_OVER = 0.70  # m, seed 3.3.5
+GOAL_LINE_OFFSET = 0.25  # m in front of the goal line
+KICK_DISTANCE = 0.26  # m from the body centre: the ball is at the paws
+KICK_HEADING = 0.2  # rad
+BALL_KNOWN = 0.3  # confidence above which the goalie trusts the ball estimate
+
+
+class DefendGoal(Action):
+    """Stand on the goal line between ball and goal; watch the ball."""
+
+    def __init__(self, info: RobotInfo) -> None:
+        super().__init__()
+        self.goal_x = -info.attack_direction * (info.field_length / 2 - GOAL_LINE_OFFSET)
+        self.facing = 0.0 if info.attack_direction > 0 else math.pi
+        self.half_goal = info.goal_width / 2
+        self.subState = self.position = GoToPose(self.goal_x, 0.0, self.facing, name="GuardLine")
+        self.scan = FindBall(move_body=False, name="ScanForBall")
+
+    def decideNextAction(self) -> Optional[Action]:
+        percept: Percept = self.frame.percept
+        ball = percept.ball
+        known = ball.confidence > BALL_KNOWN
+        y = max(-self.half_goal, min(self.half_goal, 0.6 * ball.field_y)) if known else 0.0
+        self.position.target = (self.goal_x, y, self.facing)
+        self.runSubState()
+        if known:
+            look_at_ball(self.frame.command, percept)
+        else:
+            self.run_slot("head", self.scan)
+        return None
+
+
+class ClearBall(Action):
+    """Walk at the ball and kick it forward once it is at the paws."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.subState = ChaseBall()
+
+    def decideNextAction(self) -> Optional[Action]:
+        ball = self.frame.percept.ball
+        if ball.distance < KICK_DISTANCE and abs(ball.heading) < KICK_HEADING:
+            self.frame.command.special_action("forward_kick")
+            look_at_ball(self.frame.command, self.frame.percept)
+            return None
+        self.runSubState()
+        return None
+
+
+class Goalie(Action):
+    """Root: DefendGoal <-> ClearBall, the seed's 0.30 / 0.70 m hysteresis on ball distance."""
+
+    def __init__(self, info: RobotInfo) -> None:
+        super().__init__()
+        self.defend = DefendGoal(info)
+        self.clear = ClearBall()
+        self.near = Band(self._ball_distance, ATTACK_UNDER, DEFEND_OVER)
+        self.subState = self.defend
+
+    def _ball_distance(self) -> float:
+        ball = self.frame.percept.ball
+        return ball.distance if ball.confidence > BALL_KNOWN else math.inf
+
+    def decideNextAction(self) -> None:
+        self.doHysteresis(self.clear, self.near.leaving, self.defend, self.near.entering)
+        self.runSubState()
+
+
+def make_root(info: RobotInfo) -> Action:
+    """A fresh goalie for each robot."""
+    return Goalie(info)

@@ -1,0 +1,61 @@
+"""The world model: fusion, odometry, confidence decay, the wireless ball."""
+
+import math
+
+from skills.contract import Pose, RadioMessage
+from skills.worldmodel import BALL_CONFIDENCE_TAU, BallSighting, Sensors, WorldModel
+
+DT = 1 / 30
+
+
+def sensors(frame, ball=None, odometry=(0.0, 0.0, 0.0), pose=Pose(0, 0, 0, 0.05, 0.05), radio=()):
+    return Sensors(frame, frame * DT, ball, (), odometry, pose, 0.0, 0.0, 0.0, False, 0.9, 0.0,
+                   0.0, False, radio, None)
+
+
+def test_sightings_are_fused_and_the_estimate_is_in_the_robot_frame():
+    wm = WorldModel(1)
+    p = wm.update(sensors(1, BallSighting(1.0, math.pi / 2, 0.05, 0.02)), DT)
+    assert p.ball.seen and abs(p.ball.x) < 1e-9 and abs(p.ball.y - 1.0) < 1e-9
+    assert abs(p.ball.field_y - 1.0) < 1e-9 and p.ball.confidence == 1.0
+
+
+def test_confidence_decays_while_unseen_and_odometry_moves_the_estimate():
+    wm = WorldModel(1)
+    wm.update(sensors(1, BallSighting(1.0, 0.0, 0.02, 0.01)), DT)
+    frames = 30
+    for f in range(2, 2 + frames):
+        p = wm.update(sensors(f, odometry=(0.01, 0.0, 0.0)), DT)  # walking 0.3 m/s at it
+    assert not p.ball.seen
+    assert abs(p.ball.confidence - math.exp(-frames * DT / BALL_CONFIDENCE_TAU)) < 1e-9
+    assert abs(p.ball.x - (1.0 - 0.01 * frames)) < 0.02
+
+
+def test_turning_rotates_the_estimate():
+    wm = WorldModel(1)
+    wm.update(sensors(1, BallSighting(1.0, 0.0, 0.02, 0.01)), DT)
+    p = wm.update(sensors(2, odometry=(0.0, 0.0, math.pi / 2)), DT)
+    assert abs(p.ball.heading + math.pi / 2) < 1e-6  # now to the robot's right
+
+
+def test_a_more_confident_teammate_ball_replaces_a_lost_one():
+    wm = WorldModel(1)
+    wm.update(sensors(1, BallSighting(1.0, 0.0, 0.02, 0.01)), DT)
+    for f in range(2, 92):  # 3 s unseen
+        p = wm.update(sensors(f), DT)
+    assert p.ball.confidence < 0.2
+    report = RadioMessage(2, {"wm": [1.0, 1.0, 0.0, 2.0, 0.5, 1.0, 90]}, 90)
+    p = wm.update(sensors(92, radio=(report,)), DT)
+    assert p.ball.confidence > 0.8 and not p.ball.seen
+    assert abs(p.ball.field_x - 2.0) < 1e-6 and abs(p.ball.field_y - 0.5) < 1e-6
+    assert p.radio == ()  # world-model reports are consumed, not passed to behaviours
+    assert [t.number for t in p.teammates] == [2]
+
+
+def test_a_weaker_teammate_ball_does_not_override_our_sighting_and_junk_is_ignored():
+    wm = WorldModel(1)
+    junk = RadioMessage(3, {"wm": ["not", "numbers"]}, 1)
+    user = RadioMessage(2, {"token": 1}, 1)
+    weak = RadioMessage(2, {"wm": [0, 0, 0, 5.0, 5.0, 0.5, 1]}, 1)
+    p = wm.update(sensors(2, BallSighting(1.0, 0.0, 0.02, 0.01), radio=(junk, user, weak)), DT)
+    assert abs(p.ball.x - 1.0) < 1e-9 and p.radio == (user,)
