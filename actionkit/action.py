@@ -26,13 +26,16 @@ from types import MappingProxyType
 from typing import TYPE_CHECKING, Optional, Union
 
 from .errors import BrainStateError, ConditionError, NotAnActionError
+from .frame import Frame
 from .outcome import DONE, Done, FinishReason
 
 if TYPE_CHECKING:
-    from .brain import Brain, Frame
+    from .brain import Brain
     from .pipeline import Pipeline
 
 __all__ = ["SUBSTATE", "Action", "Condition", "Decision"]
+
+_DETACHED = Frame()  # the frame of an action that has never run
 
 SUBSTATE = "subState"
 """Name of the default slot, the one ``self.subState`` and ``runSubState()`` use."""
@@ -70,7 +73,7 @@ class Action:
         self.lastFrameID: int = 0
         self.finishReason: Optional[FinishReason] = None
         self.outcome: Optional[Done] = None
-        self.frame: Optional[Frame] = None
+        self.frame: Frame = _DETACHED
         self._outState: Union[Action, Done] = DONE
         self._slots: dict[str, Optional[Action]] = {}
         self._brain: Optional[Brain] = None

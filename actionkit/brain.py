@@ -38,6 +38,7 @@ from .errors import (
     NotAnActionError,
     SlotConflictError,
 )
+from .frame import Frame
 from .outcome import Done, FinishReason
 from .trace import TraceEvent, active_path
 
@@ -58,24 +59,6 @@ _NOT_EXECUTED = FinishReason.NOT_EXECUTED
 _PARENT_ENDED = FinishReason.PARENT_ENDED
 _ERROR = FinishReason.ERROR
 _CLOSED = FinishReason.CLOSED
-
-
-class Frame:
-    """This frame's context: ``id``, ``percept`` (input), ``command`` (output), ``brain``.
-
-    One Frame object per Brain is reused: read it during the frame, don't keep it.
-    """
-
-    __slots__ = ("brain", "command", "id", "percept")
-
-    def __init__(self, brain: Brain) -> None:
-        self.brain = brain
-        self.id = 0
-        self.percept: Any = None
-        self.command: Any = None
-
-    def __repr__(self) -> str:
-        return f"<Frame {self.id} percept={self.percept!r} command={self.command!r}>"
 
 
 class Brain:

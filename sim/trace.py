@@ -36,7 +36,11 @@ class TraceWriter:
 
     def __init__(self, target: Union[str, Path, IO[str]], world: Any, players: dict[int, str]) -> None:
         self._own = isinstance(target, (str, Path))
-        self._fh: IO[str] = open(target, "w", encoding="utf-8") if self._own else target  # type: ignore[arg-type]
+        self._fh: IO[str]
+        if isinstance(target, (str, Path)):
+            self._fh = open(target, "w", encoding="utf-8")  # noqa: SIM115 (closed in close())
+        else:
+            self._fh = target
         header = {
             "format": TRACE_FORMAT,
             "sim": "field2d",

@@ -32,7 +32,7 @@ class RobotInfo(NamedTuple):
 
     number: int
     team: int
-    index: int  # 0-based position within its team
+    team_index: int  # 0-based position within its team
     team_size: int
     field_length: float
     field_width: float
