@@ -7,7 +7,7 @@ them one frame at a time with :class:`Brain`. Pure Python, no dependencies.
 """
 
 from .action import SUBSTATE, Action, Condition, Decision
-from .brain import MAX_HANDOVERS, ROOT_SLOT, Brain, Frame, Observer
+from .brain import MAX_HANDOVERS, ROOT_SLOT, Brain, Observer
 from .errors import (
     ActionError,
     ActionInitError,
@@ -18,6 +18,7 @@ from .errors import (
     NotAnActionError,
     SlotConflictError,
 )
+from .frame import Frame
 from .hysteresis import Band, Ladder
 from .outcome import DONE, Done, FinishReason, fail
 from .pipeline import Pipeline

@@ -42,7 +42,7 @@ from .frame import Frame
 from .outcome import Done, FinishReason
 from .trace import TraceEvent, active_path
 
-__all__ = ["MAX_HANDOVERS", "ROOT_SLOT", "Brain", "Frame", "Observer"]
+__all__ = ["MAX_HANDOVERS", "ROOT_SLOT", "Brain", "Observer"]
 
 MAX_HANDOVERS = 32
 """Longest chain of handovers allowed in one slot in one frame."""

@@ -1,10 +1,15 @@
 """Fast seeded noise for the simulators: numpy draws in blocks, handed out one at a time.
 
-``random.Random.gauss`` costs about a microsecond a call; popping a pre-drawn float costs
-a tenth of that, which matters when every robot draws a dozen numbers a frame.
+``random.Random.gauss`` costs about a microsecond a call; taking the next pre-drawn float
+costs a tenth of that, which matters when every robot draws a dozen numbers a frame.
+``normal()`` and ``uniform()`` are C-level iterator steps (no Python frame per draw); hot
+loops call them directly and scale the normal draw themselves.
 """
 
 from __future__ import annotations
+
+from collections.abc import Callable, Iterator
+from itertools import chain
 
 import numpy as np
 
@@ -14,29 +19,37 @@ _BLOCK = 2048
 
 
 class Noise:
-    """Standard-normal and uniform draws from a numpy Generator seeded with ``seed``."""
+    """Standard-normal and uniform draws from a numpy Generator seeded with ``seed``.
 
-    __slots__ = ("_gen", "_normal", "_uniform")
+    Each stream is drawn in blocks of ``_BLOCK`` and handed out last value first (the
+    order a list's ``pop`` gives), a new block being drawn when the previous one is used up.
+    """
+
+    __slots__ = ("_gen", "normal", "uniform")
+
+    normal: Callable[[], float]
+    """The next standard-normal draw."""
+    uniform: Callable[[], float]
+    """The next uniform draw in [0, 1)."""
 
     def __init__(self, seed: int) -> None:
-        self._gen = np.random.default_rng(seed)
-        self._normal: list[float] = []
-        self._uniform: list[float] = []
+        gen = self._gen = np.random.default_rng(seed)
+        self.normal = _stream(lambda: gen.standard_normal(_BLOCK)).__next__
+        self.uniform = _stream(lambda: gen.random(_BLOCK)).__next__
 
     def gauss(self, sd: float) -> float:
         """A normal draw with mean 0 and standard deviation ``sd``."""
-        normal = self._normal
-        if not normal:
-            self._normal = normal = self._gen.standard_normal(_BLOCK).tolist()
-        return normal.pop() * sd
+        return self.normal() * sd
 
     def random(self) -> float:
         """A uniform draw in [0, 1)."""
-        uniform = self._uniform
-        if not uniform:
-            self._uniform = uniform = self._gen.random(_BLOCK).tolist()
-        return uniform.pop()
+        return self.uniform()
 
     def integers(self, low: int, high: int) -> int:
         """A uniform integer in [low, high]."""
-        return low + int(self.random() * (high - low + 1))
+        return low + int(self.uniform() * (high - low + 1))
+
+
+def _stream(block: Callable[[], np.ndarray]) -> Iterator[float]:
+    """Endless floats: each new ``block()`` (drawn only when needed), last value first."""
+    return chain.from_iterable(iter(lambda: block()[::-1].tolist(), None))
