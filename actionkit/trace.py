@@ -26,6 +26,7 @@ __all__ = [
     "TraceEvent",
     "TraceRecorder",
     "active_path",
+    "load_jsonl",
     "read_jsonl",
     "rich_tree",
 ]
@@ -82,14 +83,17 @@ class TraceRecorder:
     ['begin', 'decide']
     """
 
-    def __init__(self, brain_name: str = "brain") -> None:
+    def __init__(self, brain_name: str = "brain", defined: Optional[list[str]] = None) -> None:
         self.brain_name = brain_name
+        self.defined = defined or []
         self.events: list[TraceEvent] = []
 
     @classmethod
     def attach(cls, brain: Brain) -> TraceRecorder:
-        """Make a recorder and add it to ``brain``'s observers."""
-        recorder = cls(brain.name)
+        """Make a recorder for ``brain`` (noting the actions its root defines) and add it."""
+        from .report import defined_actions
+
+        recorder = cls(brain.name, defined_actions(brain.root))
         brain.add_observer(recorder)
         return recorder
 
@@ -115,16 +119,23 @@ class TraceRecorder:
             self._write(target)
 
     def _write(self, fh: IO[str]) -> None:
-        fh.write(json.dumps({"format": TRACE_FORMAT, "brain": self.brain_name}) + "\n")
+        header = {"format": TRACE_FORMAT, "brain": self.brain_name, "actions": self.defined}
+        fh.write(json.dumps(header) + "\n")
         for event in self.events:
             fh.write(json.dumps(event.to_dict(), separators=(",", ":")) + "\n")
 
 
 def read_jsonl(source: Union[str, Path, Iterable[str]]) -> list[TraceEvent]:
     """Read events written by :meth:`TraceRecorder.write_jsonl` (header lines skipped)."""
+    return load_jsonl(source)[1]
+
+
+def load_jsonl(source: Union[str, Path, Iterable[str]]) -> tuple[dict[str, Any], list[TraceEvent]]:
+    """The header (``{}`` if none) and the events of a JSON Lines trace."""
     if isinstance(source, (str, Path)):
         with open(source, encoding="utf-8") as fh:
-            return read_jsonl(list(fh))
+            return load_jsonl(list(fh))
+    header: dict[str, Any] = {}
     events = []
     for number, line in enumerate(source, 1):
         line = line.strip()
@@ -135,12 +146,13 @@ def read_jsonl(source: Union[str, Path, Iterable[str]]) -> list[TraceEvent]:
         except json.JSONDecodeError as exc:
             raise ValueError(f"trace line {number} is not JSON: {exc}") from None
         if "format" in d:
+            header = d
             continue
         try:
             events.append(TraceEvent.from_dict(d))
         except (KeyError, TypeError, ValueError) as exc:
             raise ValueError(f"trace line {number} is not a trace event: {exc!r}") from None
-    return events
+    return header, events
 
 
 def _label(action: Action) -> str:

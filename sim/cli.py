@@ -4,14 +4,20 @@ from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
 from typing import Optional
 
 from rich.console import Console
 from rich.progress import Progress
 from rich.table import Table
 
+from actionkit.report import anomaly_report, runs_from_events
+from actionkit.trace import load_jsonl
+
 from .radio import RadioConfig
+from .replay import write_replay
 from .runner import PlayerError, build_world, load_player, play
+from .trace import TRACE_FORMAT, read_trace, robot_events
 
 __all__ = ["main"]
 
@@ -32,13 +38,16 @@ def _run(args: argparse.Namespace, console: Console) -> int:
     world = build_world(team, args.robots, opponents, args.opponent_robots if opponents else 0,
                         seed=args.seed, radio=radio)
     names = {n: c.name for n, c in world.controllers.items()}
+    trace_path = args.trace
+    if args.replay and not trace_path:
+        trace_path = str(Path(args.replay).with_suffix(".jsonl"))
     if args.seconds >= LONG_RUN and console.is_terminal:
         with Progress(console=console, transient=True) as bar:
             task = bar.add_task("playing", total=int(args.seconds * 30))
-            result = play(world, args.seconds, trace=args.trace, players=names,
+            result = play(world, args.seconds, trace=trace_path, players=names,
                           progress=lambda i, n: bar.update(task, completed=i))
     else:
-        result = play(world, args.seconds, trace=args.trace, players=names)
+        result = play(world, args.seconds, trace=trace_path, players=names)
     table = Table(title=f"field2d, seed {args.seed}: {result.seconds:.0f} s in "
                         f"{result.wall_time:.2f} s ({result.realtime_factor:.0f}x real time)")
     for column in ("robot", "team", "walked (m)"):
@@ -50,8 +59,46 @@ def _run(args: argparse.Namespace, console: Console) -> int:
     console.print(f"score {result.score[0]} : {result.score[1]}, events: {len(result.events)}")
     for frame, event in result.events[:10]:
         console.print(f"  frame {frame}: {event}")
-    if args.trace:
-        console.print(f"trace written to {args.trace}")
+    if trace_path:
+        console.print(f"trace written to {trace_path}")
+    if args.replay:
+        size = write_replay(trace_path, args.replay)
+        console.print(f"replay page written to {args.replay} ({size / 1e6:.1f} MB)")
+    return 0
+
+
+def _replay(args: argparse.Namespace, console: Console) -> int:
+    try:
+        size = write_replay(args.trace, args.output)
+    except (OSError, ValueError, KeyError) as exc:
+        console.print(f"[red]error:[/] {args.trace}: cannot make a replay ({exc})")
+        return 2
+    console.print(f"replay page written to {args.output} ({size / 1e6:.1f} MB)")
+    return 0
+
+
+def _report(args: argparse.Namespace, console: Console) -> int:
+    try:
+        with open(args.trace, encoding="utf-8") as fh:
+            first = fh.readline()
+        if TRACE_FORMAT in first:
+            trace = read_trace(args.trace)
+            last = trace.frames[-1]["f"] if trace.frames else 0
+            texts = []
+            for robot in trace.header["robots"]:
+                runs = runs_from_events(robot_events(trace, robot["number"]), last)
+                report = anomaly_report(runs, robot.get("actions", ()), chatter_frames=args.chatter)
+                name = robot.get("player") or f"robot{robot['number']}"
+                texts.append(report.format(f"robot {robot['number']} ({name})"))
+        else:
+            header, events = load_jsonl(args.trace)
+            runs = runs_from_events(events)
+            report = anomaly_report(runs, header.get("actions", ()), chatter_frames=args.chatter)
+            texts = [report.format(f"brain {header.get('brain', '')}")]
+    except (OSError, ValueError, KeyError) as exc:
+        console.print(f"[red]error:[/] {args.trace}: cannot read the trace ({exc})")
+        return 2
+    print(("\n\n" + "-" * 60 + "\n\n").join(texts))
     return 0
 
 
@@ -68,8 +115,19 @@ def main(argv: Optional[list[str]] = None) -> int:
     run.add_argument("--trace", help="write a JSON Lines trace of the run to this file")
     run.add_argument("--radio-delay", type=int, default=2, help="radio delay in frames")
     run.add_argument("--radio-loss", type=float, default=0.05, help="radio loss probability")
+    run.add_argument("--replay", help="also write the replay page (HTML) to this file")
+    replay = sub.add_parser("replay", help="turn a run's trace into a self-contained HTML replay page")
+    replay.add_argument("trace", help="trace file written by 'actionkit run --trace'")
+    replay.add_argument("-o", "--output", default="replay.html", help="HTML file to write")
+    report = sub.add_parser("trace-report", help="anomalies in a trace: never-run actions, chattering")
+    report.add_argument("trace", help="a run's trace, or a TraceRecorder JSON Lines file")
+    report.add_argument("--chatter", type=int, default=5, help="runs this short count as chattering")
     args = parser.parse_args(argv)
     console = Console()
+    if args.command == "replay":
+        return _replay(args, console)
+    if args.command == "trace-report":
+        return _report(args, console)
     if args.robots < 1 or args.opponent_robots < 0 or args.seconds <= 0:
         parser.error("--robots must be >= 1, --opponent-robots >= 0 and --seconds > 0")
     try:

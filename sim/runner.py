@@ -177,15 +177,15 @@ def play(
                 progress(i, frames)
     finally:
         wall = time.perf_counter() - start
+        stats = []
+        for r in world.robots:
+            c = world.controllers.get(r.number)
+            stats.append({"number": r.number, "team": r.team, "name": c.name if c else "",
+                          "walked_m": walked[r.number], "path": c.brain.active_path() if c else ""})
+        for c in world.controllers.values():
+            c.close()
         if writer is not None:
             writer.close()
             world.observers.remove(writer)
     score = list(world.referee.score) if isinstance(world.referee, GameReferee) else [0, 0]
-    stats = []
-    for r in world.robots:
-        c = world.controllers.get(r.number)
-        stats.append({"number": r.number, "team": r.team, "name": c.name if c else "",
-                      "walked_m": walked[r.number], "path": c.brain.active_path() if c else ""})
-        if c is not None:
-            c.close()
     return MatchResult(frames, frames / FRAME_RATE, wall, score, stats, events)

@@ -8,23 +8,34 @@ Format ``actionkit-sim-trace/1``. The first line is a header::
 
 then one line per frame::
 
-    {"f": 12, "ball": [x, y, vx, vy, holder], "robots": [[...], ...], "events": [...]}
+    {"f": 12, "ball": [x, y, vx, vy, holder], "robots": [[...], ...], "events": [...],
+     "runs": [[number, "b" | "f", "Root>Child", slot, counter, reason, detail], ...],
+     "radio": [[sender, "payload as JSON"], ...]}
 
 ``ball`` follows ``ball_fields`` (holder: robot number or null) and each robot entry
 follows ``robot_fields``: x, y, theta, head pan, tilt, mouth, special action (or null),
 the command's fields (a dict) and the active action path (``Chaser[12]>ChaseBall[3]``).
-Positions in m rounded to 1 mm, angles in rad to 1 mrad. A 60 s, 3-robot run is about
-0.5 MB.
+``runs`` lists the Brains' begin ("b") and finish ("f") events of the frame, with the
+finish reason and, for errors, the error; ``radio`` the messages sent. The header's
+robot entries also name every action the robot's root defines (``actions``). Positions
+in m rounded to 1 mm, angles in rad to 1 mrad. A 60 s, 3-robot run is about 1 MB.
 """
 
 from __future__ import annotations
 
 import json
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import IO, Any, Optional, Union
 
-__all__ = ["BALL_FIELDS", "ROBOT_FIELDS", "TRACE_FORMAT", "Trace", "TraceWriter", "read_trace"]
+from actionkit import TraceEvent
+from actionkit.report import defined_actions
+
+from .field2d import params as P
+
+__all__ = [
+    "BALL_FIELDS", "ROBOT_FIELDS", "TRACE_FORMAT", "Trace", "TraceWriter", "read_trace", "robot_events",
+]
 
 TRACE_FORMAT = "actionkit-sim-trace/1"
 BALL_FIELDS = ("x", "y", "vx", "vy", "holder")
@@ -41,18 +52,41 @@ class TraceWriter:
             self._fh = open(target, "w", encoding="utf-8")  # noqa: SIM115 (closed in close())
         else:
             self._fh = target
+        self._runs: list[list[Any]] = []
+        robots = []
+        for r in world.robots:
+            entry: dict[str, Any] = {"number": r.number, "team": r.team,
+                                     "player": players.get(r.number, "")}
+            controller = world.controllers.get(r.number)
+            if controller is not None:
+                entry["actions"] = defined_actions(controller.brain.root)
+                controller.brain.add_observer(self._observer(r.number))
+            robots.append(entry)
+        radio = getattr(world.radio, "config", None)
         header = {
             "format": TRACE_FORMAT,
             "sim": "field2d",
-            "frame_rate": 30,
+            "frame_rate": P.FRAME_RATE,
             "seed": world.seed,
             "field": asdict(world.spec),
-            "robots": [{"number": r.number, "team": r.team, "player": players.get(r.number, "")}
-                       for r in world.robots],
+            "hfov": P.HFOV,
+            "radio_delay": radio.delay if radio is not None else 0,
+            "robots": robots,
             "ball_fields": list(BALL_FIELDS),
             "robot_fields": list(ROBOT_FIELDS),
         }
         self._fh.write(json.dumps(header) + "\n")
+
+    def _observer(self, number: int) -> Any:
+        runs = self._runs
+
+        def record(e: TraceEvent) -> None:
+            if e.kind == "begin":
+                runs.append([number, "b", ">".join(e.path), e.slot, 0, None, None])
+            elif e.kind == "finish":
+                runs.append([number, "f", ">".join(e.path), e.slot, e.counter, e.reason, e.detail])
+
+        return record
 
     def __call__(self, world: Any) -> None:
         x, y, vx, vy = world.ball_state
@@ -67,12 +101,26 @@ class TraceWriter:
                 round(r.mouth, 3), r.special, command.as_dict() if command is not None else {},
                 controller.brain.active_path() if controller is not None else "",
             ])
-        line = {"f": world.frame, "ball": [round(x, 3), round(y, 3), round(vx, 3), round(vy, 3),
-                                           holder.number if holder is not None else None],
-                "robots": robots, "events": world.events}
+        radio = [[n, json.dumps(payload, separators=(",", ":"))[:80]]
+                 for n, c in world.controllers.items() for payload, _ in c.radio_out]
+        line: dict[str, Any] = {
+            "f": world.frame,
+            "ball": [round(x, 3), round(y, 3), round(vx, 3), round(vy, 3),
+                     holder.number if holder is not None else None],
+            "robots": robots, "events": world.events,
+        }
+        if self._runs:
+            line["runs"] = self._runs[:]
+            self._runs.clear()
+        if radio:
+            line["radio"] = radio
         self._fh.write(json.dumps(line, separators=(",", ":")) + "\n")
 
     def close(self) -> None:
+        """Write the runs still pending (the Brains' close) and close the file."""
+        if self._runs:
+            self._fh.write(json.dumps({"closing": self._runs}, separators=(",", ":")) + "\n")
+            self._runs.clear()
         if self._own:
             self._fh.close()
         else:
@@ -85,6 +133,7 @@ class Trace:
 
     header: dict[str, Any]
     frames: list[dict[str, Any]]
+    closing: list[list[Any]] = field(default_factory=list)  # runs finished when the Brains closed
 
     def robot(self, frame: int, number: int) -> dict[str, Any]:
         """Robot ``number``'s entry at frame index ``frame`` as a dict keyed by ROBOT_FIELDS."""
@@ -93,10 +142,24 @@ class Trace:
         return dict(zip(self.header["robot_fields"], entry, strict=True))
 
 
+def robot_events(trace: Trace, number: int) -> list[TraceEvent]:
+    """Robot ``number``'s begin and finish events, as actionkit TraceEvents."""
+    events = []
+    batches = [(frame["f"], frame.get("runs", ())) for frame in trace.frames]
+    batches.append((trace.frames[-1]["f"] if trace.frames else 0, trace.closing))
+    for f, runs in batches:
+        for n, kind, path, slot, counter, reason, detail in runs:
+            if n == number:
+                events.append(TraceEvent(f, "begin" if kind == "b" else "finish",
+                                         tuple(path.split(">")), slot, counter, reason, detail))
+    return events
+
+
 def read_trace(path: Union[str, Path]) -> Trace:
     """Read a trace written by TraceWriter; errors name the line that is wrong."""
     header: Optional[dict[str, Any]] = None
     frames = []
+    closing: list[list[Any]] = []
     with open(path, encoding="utf-8") as fh:
         for number, line in enumerate(fh, 1):
             if not line.strip():
@@ -109,8 +172,10 @@ def read_trace(path: Union[str, Path]) -> Trace:
                 if data.get("format") != TRACE_FORMAT:
                     raise ValueError(f"{path}:1: not a {TRACE_FORMAT} trace (format={data.get('format')!r})")
                 header = data
+            elif "closing" in data:
+                closing.extend(data["closing"])
             else:
                 frames.append(data)
     if header is None:
         raise ValueError(f"{path}: empty trace")
-    return Trace(header, frames)
+    return Trace(header, frames, closing)

@@ -1,0 +1,139 @@
+"""The replay page: one self-contained HTML file that draws a run's trace, frame by frame.
+
+The page (``replay.html`` beside this module) needs no network: its script and the run's
+data are inlined. It draws the field, each robot with heading, head direction and camera
+cone, the ball (ringed while held) and radio messages flying between teammates; under
+the field an action timeline shows, per robot and per slot, every run of every action as
+a bar (hover: name, frames, counter, finish reason; click: jump there). The data is
+packed for size: positions in mm and angles in mrad as integers, active paths only when
+they change, runs as index tuples.
+"""
+
+from __future__ import annotations
+
+import json
+from importlib.resources import files
+from pathlib import Path
+from typing import Any, Union
+
+from actionkit.report import Run, runs_from_events
+
+from .trace import Trace, read_trace, robot_events
+
+__all__ = ["page_data", "render_replay", "write_replay"]
+
+
+def _strip_counters(path: str) -> str:
+    out, skip = [], False
+    for ch in path:
+        if ch == "[":
+            skip = True
+        elif ch == "]":
+            skip = False
+        elif not skip:
+            out.append(ch)
+    return "".join(out)
+
+
+def _row_label(run: Run) -> str:
+    parent = ">".join(run.path[:-1])
+    if not parent:
+        return "root"
+    return parent if run.slot == "subState" else f"{parent}.{run.slot}"
+
+
+def page_data(trace: Trace, title: str = "") -> dict[str, Any]:
+    """The compact dict the page's script reads."""
+    header, frames = trace.header, trace.frames
+    robots = header["robots"]
+    n = len(frames)
+    names: list[str] = []
+    name_ids: dict[str, int] = {}
+    reasons = ["", "handover", "done", "preempted", "not_executed", "parent_ended", "error", "closed"]
+
+    def name_id(name: str) -> int:
+        if name not in name_ids:
+            name_ids[name] = len(names)
+            names.append(name)
+        return name_ids[name]
+
+    first_frame = frames[0]["f"] if frames else 1
+    ball: list[int] = []
+    holder: list[int] = []
+    numbers = [r["number"] for r in robots]
+    poses: list[list[int]] = [[] for _ in robots]
+    paths: list[list[list[Any]]] = [[] for _ in robots]
+    radio: list[list[Any]] = []
+    events: list[list[Any]] = []
+    for k, fr in enumerate(frames):
+        bx, by, _, _, held = fr["ball"]
+        ball += [round(bx * 1000), round(by * 1000)]
+        holder.append(numbers.index(held) if held in numbers else -1)
+        for i, entry in enumerate(fr["robots"]):
+            x, y, th, pan, tilt = entry[:5]
+            poses[i] += [round(x * 1000), round(y * 1000), round(th * 1000), round(pan * 1000),
+                         round(tilt * 1000)]
+            path = _strip_counters(entry[8])
+            if not paths[i] or paths[i][-1][1] != path:
+                paths[i].append([k, path])
+        for sender, text in fr.get("radio", ()):
+            if sender in numbers:
+                radio.append([k, numbers.index(sender), text])
+        for text in fr.get("events", ()):
+            events.append([k, text])
+    rows: list[list[str]] = []
+    runs: list[list[Any]] = []
+    for r in robots:
+        robot_runs = runs_from_events(robot_events(trace, r["number"]), frames[-1]["f"] if frames else 0)
+        labels: list[str] = []
+        packed = []
+        for run in sorted(robot_runs, key=lambda run: (len(run.path), run.start)):
+            label = _row_label(run)
+            if label not in labels:
+                labels.append(label)
+            reason = reasons.index(run.reason) if run.reason in reasons else 0
+            packed.append([labels.index(label), run.start - first_frame, run.length,
+                           name_id(run.name), reason, run.detail or ""])
+        rows.append(labels)
+        runs.append(packed)
+    return {
+        "title": title or f"actionkit replay: {header.get('sim', 'field2d')}, seed {header.get('seed')}",
+        "n": n,
+        "frames": [fr["f"] for fr in frames],
+        "frameRate": header.get("frame_rate", 30),
+        "field": header["field"],
+        "hfov": header.get("hfov", 1.0),
+        "radioDelay": header.get("radio_delay", 2),
+        "region": header.get("region"),
+        "robots": [{"number": r["number"], "team": r["team"],
+                    "name": r.get("player") or f"robot{r['number']}"} for r in robots],
+        "ball": ball,
+        "holder": holder,
+        "pose": poses,
+        "paths": paths,
+        "rows": rows,
+        "runs": runs,
+        "names": names,
+        "reasons": reasons,
+        "radio": radio,
+        "events": events,
+    }
+
+
+def render_replay(trace: Trace, title: str = "") -> str:
+    """The replay page for ``trace`` as one HTML string."""
+    if not trace.frames:
+        raise ValueError("render_replay: the trace has no frames to show")
+    template = files("sim").joinpath("replay.html").read_text(encoding="utf-8")
+    data = json.dumps(page_data(trace, title), separators=(",", ":"))
+    data = data.replace("</", "<\\/")  # never close the script element early
+    return template.replace("__DATA__", data)
+
+
+def write_replay(trace: Union[str, Path, Trace], out: Union[str, Path], title: str = "") -> int:
+    """Render ``trace`` (a Trace or a trace file) to the HTML file ``out``; return its size."""
+    if not isinstance(trace, Trace):
+        trace = read_trace(trace)
+    html = render_replay(trace, title)
+    Path(out).write_text(html, encoding="utf-8")
+    return len(html.encode())
