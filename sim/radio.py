@@ -19,6 +19,13 @@ from skills.contract import RadioMessage
 __all__ = ["Radio", "RadioConfig", "RadioError"]
 
 
+# The payload's size as sent: compact JSON. One encoder for all (json.dumps with separators
+# builds a new one per call); it writes the same bytes as json.dumps(payload, separators=...).
+_encode_json = json.JSONEncoder(separators=(",", ":")).encode
+# RadioMessage(*fields) without namedtuple's Python-level __new__ (all fields given).
+_new = tuple.__new__
+
+
 class RadioError(ValueError):
     """A payload the radio cannot carry."""
 
@@ -63,26 +70,29 @@ class Radio:
         ``size`` is the payload's JSON size in bytes if the caller already knows it (a
         Command measured it when it was said); otherwise it is measured here.
         """
-        if sender not in self._teams:
+        team = self._teams.get(sender)
+        if team is None:
             raise RadioError(f"radio: robot {sender} has not joined; call join(number, team) first")
+        cfg = self.config
         if size is None:
-            size = len(json.dumps(payload, separators=(",", ":")).encode())
-        if size > self.config.payload_limit:
+            size = len(_encode_json(payload).encode())
+        if size > cfg.payload_limit:
             raise RadioError(
                 f"radio: robot {sender}'s message at frame {frame} is {size} bytes, over the "
-                f"{self.config.payload_limit}-byte payload limit"
+                f"{cfg.payload_limit}-byte payload limit"
             )
-        cfg, rng = self.config, self._rng
-        team = self._teams[sender]
-        message = RadioMessage(sender, payload, frame)
+        rng, loss, jitter = self._rng, cfg.loss, cfg.jitter
+        due = frame + cfg.delay
+        message = _new(RadioMessage, (sender, payload, frame))
         self.sent += 1
         for receiver, their_team in self._teams.items():
             if receiver == sender or their_team != team:
                 continue
-            if cfg.loss and rng.random() < cfg.loss:
+            if loss and rng.random() < loss:
                 self.lost += 1
                 continue
-            arrival = frame + cfg.delay + (rng.randint(0, cfg.jitter) if cfg.jitter else 0)
+            # randrange(jitter + 1) draws exactly as randint(0, jitter), one call cheaper.
+            arrival = due + (rng.randrange(jitter + 1) if jitter else 0)
             self._queue[receiver].append((arrival, message))
 
     def receive(self, receiver: int, frame: int) -> tuple[RadioMessage, ...]:
@@ -90,9 +100,12 @@ class Radio:
         queue = self._queue.get(receiver)
         if not queue:
             return ()
+        for t, _ in queue:
+            if t <= frame:
+                break
+        else:
+            return ()  # nothing due yet (the usual case between sends)
         due = [m for t, m in queue if t <= frame]
-        if not due:
-            return ()
         self._queue[receiver] = [(t, m) for t, m in queue if t > frame]
         self.delivered += len(due)
         return tuple(due)

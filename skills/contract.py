@@ -192,6 +192,17 @@ class Command:
     def walk(self, forward: float = 0.0, left: float = 0.0, turn: float = 0.0) -> None:
         """Walk at (forward, left) m/s and turn rad/s, each clamped to the limits."""
         lim = self._limits
+        isfinite = math.isfinite
+        if (type(forward) is float and type(left) is float and type(turn) is float
+                and isfinite(forward) and isfinite(left) and isfinite(turn)):
+            # The common case (finite floats), without the per-field calls below.
+            lo, hi = -lim.max_backward, lim.max_forward
+            self._forward = lo if forward < lo else hi if forward > hi else forward
+            hi = lim.max_left
+            self._left = -hi if left < -hi else hi if left > hi else left
+            hi = lim.max_turn
+            self._turn = -hi if turn < -hi else hi if turn > hi else turn
+            return
         self._forward = _clamp(_finite("walk.forward", forward), -lim.max_backward, lim.max_forward)
         self._left = _clamp(_finite("walk.left", left), -lim.max_left, lim.max_left)
         self._turn = _clamp(_finite("walk.turn", turn), -lim.max_turn, lim.max_turn)
@@ -207,11 +218,21 @@ class Command:
     def head(self, pan: float, tilt: float) -> None:
         """Point the head: pan (left +) and tilt (up +) in radians, clamped to the joints."""
         lim = self._limits
+        if type(pan) is float and type(tilt) is float and math.isfinite(pan) and math.isfinite(tilt):
+            hi = lim.pan_limit
+            self._pan = -hi if pan < -hi else hi if pan > hi else pan
+            lo, hi = lim.tilt_min, lim.tilt_max
+            self._tilt = lo if tilt < lo else hi if tilt > hi else tilt
+            return
         self._pan = _clamp(_finite("head.pan", pan), -lim.pan_limit, lim.pan_limit)
         self._tilt = _clamp(_finite("head.tilt", tilt), lim.tilt_min, lim.tilt_max)
 
     def mouth(self, angle: float) -> None:
         """Open the mouth to ``angle`` rad (0 closed), clamped to [0, mouth_open_max]."""
+        if type(angle) is float and math.isfinite(angle):
+            hi = self._limits.mouth_open_max
+            self._mouth = 0.0 if angle < 0.0 else hi if angle > hi else angle
+            return
         self._mouth = _clamp(_finite("mouth", angle), 0.0, self._limits.mouth_open_max)
 
     def indicator(self, name: str, value: float) -> None:

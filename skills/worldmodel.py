@@ -13,6 +13,7 @@ kept as tracks whose confidence decays.
 from __future__ import annotations
 
 import math
+from operator import itemgetter
 from typing import NamedTuple, Optional
 
 from .contract import NO_BALL, BallPercept, Percept, Pose, RadioMessage, RobotSeen
@@ -37,6 +38,15 @@ BALL_MAX_SPEED = 3.0  # m/s: faster estimates are noise
 OBSTACLE_CONFIDENCE_TAU = 2.0  # s, for remembered robots
 OBSTACLE_GATE = 0.4  # m: a sighting this close to a track updates it
 WM_KEY = "wm"  # radio payload key of world-model reports
+_TRACK_DROP = 0.05  # an opponent track this unsure is forgotten
+
+_INF = math.inf
+_PI = math.pi
+_TWO_PI = 2 * math.pi
+_BY_DISTANCE = itemgetter(3)  # RobotSeen.distance
+# NamedTuples built in the frame loop: tuple.__new__(Cls, fields) makes the same tuple as
+# Cls(*fields) without the Python-level __new__ that namedtuple generates (all fields given).
+_new = tuple.__new__
 
 
 class BallSighting(NamedTuple):
@@ -96,6 +106,7 @@ class WorldModel:
         self._seen = False
         self._time: Optional[float] = None
         self._teammates: dict[int, tuple[float, float, float, float]] = {}  # n -> x, y, conf, t
+        self._mates_sorted: Optional[list[tuple[int, tuple[float, float, float, float]]]] = None
         self._opponents: list[_Track] = []
         self._pose = Pose(0.0, 0.0, 0.0)
 
@@ -103,55 +114,72 @@ class WorldModel:
     def report(self, frame: int) -> dict[str, list[float]]:
         """This robot's pose and field ball with confidence, for the radio (~60 bytes)."""
         p = self._pose
-        fx, fy = self._ball_field()
-        ball = [round(fx, 3), round(fy, 3)] if self._conf > 0 else [0.0, 0.0]
-        return {WM_KEY: [round(p.x, 3), round(p.y, 3), round(p.theta, 3), *ball,
+        if self._conf > 0:
+            fx, fy = self._ball_field()
+            bx, by = round(fx, 3), round(fy, 3)
+        else:
+            bx = by = 0.0
+        return {WM_KEY: [round(p.x, 3), round(p.y, 3), round(p.theta, 3), bx, by,
                          round(self._conf, 3), frame]}
 
     # ----- the per-frame update ----------------------------------------------------------
     def update(self, s: Sensors, frame_time: float) -> Percept:
         """Fold one frame of sensors in; ``frame_time`` is the behaviour period (s)."""
-        dt = frame_time if self._time is None else max(s.time - self._time, 0.0)
-        self._time = s.time
-        self._pose = s.pose
-        self._move_ball(s.odometry, dt)
+        now = s.time
+        if self._time is None:
+            dt = frame_time
+        else:
+            dt = now - self._time
+            if 0.0 > dt:  # max(dt, 0.0)
+                dt = 0.0
+        self._time = now
+        self._pose = pose = s.pose
+        ball_keep, velocity_keep, track_keep = _DECAYS.get(dt) or _decays(dt)
+        if self._var != _INF:
+            self._move_ball(s.odometry, dt, velocity_keep)
         sighting = s.ball
         if sighting is not None:
             self._fuse(sighting, dt)
         else:
             self._seen = False
-            self._conf *= math.exp(-dt / BALL_CONFIDENCE_TAU)
+            self._conf *= ball_keep
         user_radio = self._read_radio(s, frame_time) if s.radio else ()
-        self._see_robots(s.robots, s.pose, dt)
-        return Percept(
-            s.frame, s.time, self._ball_percept(), s.pose, self._teammate_list(s.pose, s.time),
-            self._opponent_list(s.pose), s.head_pan, s.head_tilt, s.mouth, s.chin, s.infrared,
+        px, py, theta = pose.x, pose.y, pose.theta
+        c, sn = math.cos(theta), math.sin(theta)
+        if s.robots or self._opponents:
+            self._see_robots(s.robots, px, py, c, sn, track_keep)
+        return _new(Percept, (
+            s.frame, now, self._ball_percept(px, py, c, sn), pose,
+            self._teammate_list(px, py, theta, now) if self._teammates else (),
+            self._opponent_list(px, py, theta) if self._opponents else (),
+            s.head_pan, s.head_tilt, s.mouth, s.chin, s.infrared,
             s.leg_load, s.step_phase, s.fallen, user_radio, s.special,
-        )
+        ))
 
-    def _move_ball(self, odometry: tuple[float, float, float], dt: float) -> None:
-        if self._var == math.inf:
-            return
+    def _move_ball(self, odometry: tuple[float, float, float], dt: float, keep: float) -> None:
+        """Carry the ball estimate through the robot's motion and its own roll (``keep``: decay)."""
         dx, dy, dth = odometry
         c, sn = math.cos(dth), math.sin(dth)
-        x = self._bx - dx + self._vx * dt
-        y = self._by - dy + self._vy * dt
+        vx, vy = self._vx, self._vy
+        x = self._bx - dx + vx * dt
+        y = self._by - dy + vy * dt
         self._bx, self._by = c * x + sn * y, -sn * x + c * y
-        keep = math.exp(-dt / BALL_VELOCITY_TAU)
-        vx, vy = self._vx * keep, self._vy * keep
+        vx, vy = vx * keep, vy * keep
         self._vx, self._vy = c * vx + sn * vy, -sn * vx + c * vy
         self._var += BALL_PROCESS_NOISE * dt
 
     def _fuse(self, b: BallSighting, dt: float) -> None:
-        zx, zy = b.distance * math.cos(b.heading), b.distance * math.sin(b.heading)
-        r = b.sd_distance ** 2 + (b.distance * b.sd_heading) ** 2 + 1e-6
-        if self._conf < 0.05 or self._var == math.inf:
+        distance, heading, sd_distance, sd_heading = b
+        zx, zy = distance * math.cos(heading), distance * math.sin(heading)
+        r = sd_distance ** 2 + (distance * sd_heading) ** 2 + 1e-6
+        var = self._var
+        if self._conf < 0.05 or var == _INF:
             self._bx, self._by, self._vx, self._vy, self._var = zx, zy, 0.0, 0.0, r
         else:
-            k = self._var / (self._var + r)
-            ex, ey = zx - self._bx, zy - self._by
-            self._bx += k * ex
-            self._by += k * ey
+            k = var / (var + r)
+            bx, by = self._bx, self._by
+            ex, ey = zx - bx, zy - by
+            self._bx, self._by = bx + k * ex, by + k * ey
             if dt > 0:
                 g = BALL_VELOCITY_GAIN * k / dt
                 vx, vy = self._vx + g * ex, self._vy + g * ey
@@ -159,7 +187,7 @@ class WorldModel:
                 if speed > BALL_MAX_SPEED:
                     vx, vy = vx * BALL_MAX_SPEED / speed, vy * BALL_MAX_SPEED / speed
                 self._vx, self._vy = vx, vy
-            self._var *= 1.0 - k
+            self._var = var * (1.0 - k)
         self._seen = True
         self._conf = 1.0
 
@@ -175,45 +203,51 @@ class WorldModel:
 
     def _merge_report(self, sender: int, r: object, s: Sensors, frame_time: float) -> None:
         try:
-            x, y, _th, bx, by, conf, sent = (float(v) for v in r)  # type: ignore[attr-defined]
+            x, y, _th, bx, by, conf, sent = map(float, r)  # type: ignore[call-overload]
         except (TypeError, ValueError):
             return  # a malformed report is ignored, never fatal
         age = max(s.frame - sent, 0.0) * frame_time
         self._teammates[sender] = (x, y, math.exp(-age / OBSTACLE_CONFIDENCE_TAU), s.time)
+        self._mates_sorted = None
         shared = conf * SHARED_BALL_TRUST * math.exp(-age / BALL_CONFIDENCE_TAU)
         if shared > self._conf + SHARED_BALL_MARGIN:
             p = self._pose
-            c, s = math.cos(p.theta), math.sin(p.theta)
+            c, sn = math.cos(p.theta), math.sin(p.theta)
             ex, ey = bx - p.x, by - p.y
-            self._bx, self._by = c * ex + s * ey, -s * ex + c * ey
+            self._bx, self._by = c * ex + sn * ey, -sn * ex + c * ey
             self._vx = self._vy = 0.0
             self._var = 0.1 + p.sd_xy ** 2
             self._conf = shared
 
-    def _see_robots(self, robots: tuple[RobotSighting, ...], pose: Pose, dt: float) -> None:
-        decay = math.exp(-dt / OBSTACLE_CONFIDENCE_TAU)
+    def _see_robots(self, robots: tuple[RobotSighting, ...], px: float, py: float, c: float,
+                    s: float, keep: float) -> None:
+        """Decay the opponent tracks by ``keep``; fold in this frame's sightings of opponents.
+
+        (px, py) is the robot's position, (c, s) the cosine and sine of its heading.
+        """
         tracks = self._opponents
+        stale = False
         for t in tracks:
-            t.conf *= decay
-        if robots:
-            c, s = math.cos(pose.theta), math.sin(pose.theta)
-            for r in robots:
-                if r.teammate:
-                    continue
-                lx, ly = r.distance * math.cos(r.heading), r.distance * math.sin(r.heading)
-                fx, fy = pose.x + c * lx - s * ly, pose.y + s * lx + c * ly
-                best = None
-                best_d = OBSTACLE_GATE
-                for t in tracks:
-                    d = math.hypot(t.x - fx, t.y - fy)
-                    if d < best_d:
-                        best, best_d = t, d
-                if best is None:
-                    tracks.append(_Track(r.number, fx, fy, 1.0))
-                else:
-                    best.x, best.y, best.conf = fx, fy, 1.0
-        if tracks:
-            self._opponents = [t for t in tracks if t.conf > 0.05]
+            t.conf *= keep
+            if t.conf <= _TRACK_DROP:
+                stale = True
+        for number, teammate, d, h in robots:
+            if teammate:
+                continue
+            lx, ly = d * math.cos(h), d * math.sin(h)
+            fx, fy = px + c * lx - s * ly, py + s * lx + c * ly
+            best = None
+            best_d = OBSTACLE_GATE
+            for t in tracks:
+                gap = math.hypot(t.x - fx, t.y - fy)
+                if gap < best_d:
+                    best, best_d = t, gap
+            if best is None:
+                tracks.append(_Track(number, fx, fy, 1.0))
+            else:
+                best.x, best.y, best.conf = fx, fy, 1.0
+        if stale:
+            self._opponents = [t for t in tracks if t.conf > _TRACK_DROP]
 
     # ----- percept pieces ---------------------------------------------------------------
     def _ball_field(self) -> tuple[float, float]:
@@ -221,32 +255,51 @@ class WorldModel:
         c, s = math.cos(p.theta), math.sin(p.theta)
         return p.x + c * self._bx - s * self._by, p.y + s * self._bx + c * self._by
 
-    def _ball_percept(self) -> BallPercept:
-        if self._conf <= 0.0 or self._var == math.inf:
+    def _ball_percept(self, px: float, py: float, c: float, s: float) -> BallPercept:
+        if self._conf <= 0.0 or self._var == _INF:
             return NO_BALL
         x, y = self._bx, self._by
-        fx, fy = self._ball_field()
-        return BallPercept(self._seen, math.hypot(x, y), math.atan2(y, x), x, y, self._vx,
-                           self._vy, self._conf, fx, fy)
+        return _new(BallPercept, (self._seen, math.hypot(x, y), math.atan2(y, x), x, y, self._vx,
+                                  self._vy, self._conf, px + c * x - s * y, py + s * x + c * y))
 
-    def _teammate_list(self, pose: Pose, now: float) -> tuple[RobotSeen, ...]:
-        if not self._teammates:
-            return ()
-        return tuple(
-            _seen(n, x, y, conf * math.exp(-(now - t) / OBSTACLE_CONFIDENCE_TAU), pose)
-            for n, (x, y, conf, t) in sorted(self._teammates.items())
-        )
+    def _teammate_list(self, px: float, py: float, theta: float, now: float) -> tuple[RobotSeen, ...]:
+        mates = self._mates_sorted
+        if mates is None:
+            mates = self._mates_sorted = sorted(self._teammates.items())
+        seen = []
+        for n, (x, y, conf, t) in mates:
+            seen.append(_seen(n, x, y, conf * math.exp(-(now - t) / OBSTACLE_CONFIDENCE_TAU), px, py, theta))
+        return tuple(seen)
 
-    def _opponent_list(self, pose: Pose) -> tuple[RobotSeen, ...]:
-        if not self._opponents:
-            return ()
-        seen = [_seen(t.number, t.x, t.y, t.conf, pose) for t in self._opponents]
-        seen.sort(key=lambda r: r.distance)
+    def _opponent_list(self, px: float, py: float, theta: float) -> tuple[RobotSeen, ...]:
+        seen = []
+        for t in self._opponents:
+            seen.append(_seen(t.number, t.x, t.y, t.conf, px, py, theta))
+        if len(seen) > 1:
+            seen.sort(key=_BY_DISTANCE)
         return tuple(seen)
 
 
-def _seen(number: int, x: float, y: float, conf: float, pose: Pose) -> RobotSeen:
-    dx, dy = x - pose.x, y - pose.y
-    heading = math.atan2(dy, dx) - pose.theta
-    heading = (heading + math.pi) % (2 * math.pi) - math.pi
-    return RobotSeen(number, x, y, math.hypot(dx, dy), heading, conf)
+def _seen(number: int, x: float, y: float, conf: float, px: float, py: float,
+          theta: float) -> RobotSeen:
+    """Robot ``number`` at field (x, y) as seen from the pose (px, py, theta)."""
+    dx, dy = x - px, y - py
+    heading = math.atan2(dy, dx) - theta
+    heading = (heading + _PI) % _TWO_PI - _PI
+    return _new(RobotSeen, (number, x, y, math.hypot(dx, dy), heading, conf))
+
+
+_DECAYS: dict[float, tuple[float, float, float]] = {}
+
+
+def _decays(dt: float) -> tuple[float, float, float]:
+    """Over ``dt``: the unseen ball's confidence, its velocity's and a track's confidence keep.
+
+    Memoised in ``_DECAYS`` (look there first): a game's frame periods take only a handful of
+    distinct float values.
+    """
+    if len(_DECAYS) >= 256:
+        _DECAYS.clear()
+    keeps = _DECAYS[dt] = (math.exp(-dt / BALL_CONFIDENCE_TAU), math.exp(-dt / BALL_VELOCITY_TAU),
+                           math.exp(-dt / OBSTACLE_CONFIDENCE_TAU))
+    return keeps

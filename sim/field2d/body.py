@@ -9,6 +9,7 @@ walk command ramps under acceleration limits and slips by a little noise each fr
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import Optional
 
 import pymunk
@@ -21,16 +22,47 @@ from . import params as P
 __all__ = ["SimRobot"]
 
 _HALF = P.BODY_LENGTH / 2
+_cos, _sin = math.cos, math.sin
+_CAMERA_FORWARD = P.CAMERA_FORWARD
+_SLIP_SD = P.SLIP_SD
+_TURN_DRIFT_SD = P.TURN_DRIFT_SD
+_ODOMETRY_SD = P.ODOMETRY_SD
+_MOUTH_BLOCKED = P.MOUTH_BLOCKED
+_ACCEL_FORWARD, _ACCEL_LEFT, _ACCEL_TURN = P.ACCEL_FORWARD, P.ACCEL_LEFT, P.ACCEL_TURN
+_HEAD_SPEED, _MOUTH_SPEED = P.HEAD_SPEED, P.MOUTH_SPEED
+_TRACTION_FORCE, _SUBSTEPS, _STEP_PERIOD = P.TRACTION_FORCE, P.SUBSTEPS, P.STEP_PERIOD
+_GRAB_TILT, _GRAB_MOUTH_MIN = P.GRAB_TILT, P.GRAB_MOUTH_MIN
+# pymunk's property setters, called directly: assigning the attribute goes through pymunk's
+# Python-level __setattr__ wrapper first, which costs as much as the setter itself.
+_set_velocity: Callable[[pymunk.Body, tuple[float, float]], None] = (
+    pymunk.Body.velocity.fset)  # type: ignore[attr-defined]
+_set_angular_velocity: Callable[[pymunk.Body, float], None] = (
+    pymunk.Body.angular_velocity.fset)  # type: ignore[attr-defined]
 
 
 def _approach(value: float, target: float, step: float) -> float:
+    """``value`` moved toward ``target`` by at most ``step``."""
     if value < target:
-        return min(target, value + step)
-    return max(target, value - step)
+        value += step
+        return value if value < target else target
+    if value > target:
+        value -= step
+        return value if value > target else target
+    return target
 
 
 class SimRobot:
     """One robot's body and actuators; ``apply`` takes a Command, ``after_physics`` updates."""
+
+    # Slots: the frame loop reads and writes these attributes many times a frame, and a
+    # slot is faster than an instance dict of this many keys.
+    __slots__ = (
+        "_pan_target", "_tilt_target", "a", "body", "c", "cam_x", "cam_y", "control", "fallen",
+        "gear", "group", "hold_filter", "hold_joint", "hold_y", "indicators", "kicked", "leg_load",
+        "limits", "mouth", "mouth_command", "number", "odometry", "pan", "pan_rate", "pivot",
+        "pose_error", "rng", "s", "shape", "space", "special", "special_frame", "step_phase",
+        "team", "tilt", "v_forward", "v_left", "v_turn", "w", "x", "y",
+    )
 
     def __init__(
         self,
@@ -100,9 +132,13 @@ class SimRobot:
         """Read the body's pose and turn rate from pymunk once per frame (reads are slow)."""
         body = self.body
         p = body.position
-        self.x, self.y = p.x, p.y
-        self.a = a = body.angle
-        self.c, self.s = math.cos(a), math.sin(a)
+        x = self.x = p.x
+        y = self.y = p.y
+        a = self.a = body.angle
+        c = self.c = _cos(a)
+        s = self.s = _sin(a)
+        self.cam_x = x + _CAMERA_FORWARD * c  # the head camera
+        self.cam_y = y + _CAMERA_FORWARD * s
         self.w = body.angular_velocity
 
     # ----- geometry ------------------------------------------------------------------------
@@ -145,40 +181,47 @@ class SimRobot:
         if self.special is not None or self.fallen:
             fwd = left = turn = 0.0
         elif fwd or left or turn:
-            rng = self.rng
-            fwd *= 1.0 + rng.gauss(P.SLIP_SD)
-            left *= 1.0 + rng.gauss(P.SLIP_SD)
-            turn += rng.gauss(P.TURN_DRIFT_SD)
-        vf = self.v_forward = _approach(self.v_forward, fwd, P.ACCEL_FORWARD * dt)
-        vl = self.v_left = _approach(self.v_left, left, P.ACCEL_LEFT * dt)
-        self.v_turn = _approach(self.v_turn, turn, P.ACCEL_TURN * dt)
+            normal = self.rng.normal
+            fwd *= 1.0 + normal() * _SLIP_SD
+            left *= 1.0 + normal() * _SLIP_SD
+            turn += normal() * _TURN_DRIFT_SD
+        # Each ramp skips the call when already at its target (often so: standing, not
+        # strafing, mouth shut); _approach would return the target then too.
+        vf, vl, vt = self.v_forward, self.v_left, self.v_turn
+        vf = self.v_forward = fwd if vf == fwd else _approach(vf, fwd, _ACCEL_FORWARD * dt)
+        vl = self.v_left = left if vl == left else _approach(vl, left, _ACCEL_LEFT * dt)
+        vt = self.v_turn = turn if vt == turn else _approach(vt, turn, _ACCEL_TURN * dt)
         c, s = self.c, self.s
         # The control body's position is irrelevant: both joints act on velocities only.
         control = self.control
-        control.velocity = (c * vf - s * vl, s * vf + c * vl)
-        control.angular_velocity = self.v_turn
+        _set_velocity(control, (c * vf - s * vl, s * vf + c * vl))
+        _set_angular_velocity(control, vt)
         # Head and mouth move toward their targets at their joint speeds.
-        step = P.HEAD_SPEED * dt
-        new_pan = _approach(self.pan, pan_target, step)
-        self.pan_rate = (new_pan - self.pan) / dt
-        self.pan = new_pan
-        self.tilt = _approach(self.tilt, tilt_target, step)
+        step = _HEAD_SPEED * dt
+        pan, tilt, mouth = self.pan, self.tilt, self.mouth
+        new_pan = self.pan = pan_target if pan == pan_target else _approach(pan, pan_target, step)
+        self.pan_rate = (new_pan - pan) / dt
+        self.tilt = tilt_target if tilt == tilt_target else _approach(tilt, tilt_target, step)
         target = self.mouth_command
-        if self.hold_joint is not None and target > P.MOUTH_BLOCKED:
-            target = P.MOUTH_BLOCKED  # the ball under the chin stops the jaw (seed 4.3.1.2)
-        self.mouth = _approach(self.mouth, target, P.MOUTH_SPEED * dt)
+        if self.hold_joint is not None and target > _MOUTH_BLOCKED:
+            target = _MOUTH_BLOCKED  # the ball under the chin stops the jaw (seed 4.3.1.2)
+        self.mouth = target if mouth == target else _approach(mouth, target, _MOUTH_SPEED * dt)
 
     # ----- after the physics of one frame ----------------------------------------------------
     def after_physics(self, ball: pymunk.Body, dt: float) -> None:
         """Leg load, walk phase, odometry, holding and the special action's progress."""
         self.sync()
-        self.leg_load = min(1.0, abs(self.pivot.impulse) / (P.TRACTION_FORCE * dt / P.SUBSTEPS))
-        walking = self.v_forward or self.v_left or self.v_turn
-        if walking:
-            self.step_phase = (self.step_phase + dt / P.STEP_PERIOD) % 1.0
-        k = 1.0 + self.rng.gauss(P.ODOMETRY_SD) if walking else 1.0
-        self.odometry = (self.v_forward * dt * k, self.v_left * dt * k, self.v_turn * dt * k)
-        self._update_hold(ball)
+        load = abs(self.pivot.impulse) / (_TRACTION_FORCE * dt / _SUBSTEPS)
+        self.leg_load = load if load < 1.0 else 1.0
+        vf, vl, vt = self.v_forward, self.v_left, self.v_turn
+        if vf or vl or vt:  # walking
+            self.step_phase = (self.step_phase + dt / _STEP_PERIOD) % 1.0
+            k = 1.0 + self.rng.normal() * _ODOMETRY_SD
+            self.odometry = (vf * dt * k, vl * dt * k, vt * dt * k)
+        else:
+            self.odometry = (vf * dt, vl * dt, vt * dt)
+        if self.hold_joint is not None or not (self.tilt > _GRAB_TILT or self.mouth < _GRAB_MOUTH_MIN):
+            self._update_hold(ball)
         if self.special is not None:
             self._run_special(ball)
 
@@ -257,6 +300,6 @@ class SimRobot:
         step = self.step_phase * P.STEPS_PER_CYCLE
         turning = "cw" if self.v_turn < 0 else "ccw"
         goods = P.GOOD_STEPS.get((name, turning), (0, 40))
-        off = min(min(abs(step - g) % P.STEPS_PER_CYCLE, P.STEPS_PER_CYCLE - abs(step - g) % P.STEPS_PER_CYCLE)
-                  for g in goods)
+        cycle = P.STEPS_PER_CYCLE
+        off = min(min(abs(step - g) % cycle, cycle - abs(step - g) % cycle) for g in goods)
         return P.KICK_MIN_STRENGTH + (1 - P.KICK_MIN_STRENGTH) * math.exp(-((off / P.KICK_STEP_WIDTH) ** 2))

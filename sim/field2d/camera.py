@@ -10,7 +10,8 @@ sighting misses more often, and is noisier, far away and while the camera turns 
 from __future__ import annotations
 
 import math
-from typing import Optional
+from collections.abc import Sequence
+from typing import NamedTuple, Optional
 
 from skills.worldmodel import BallSighting, RobotSighting
 
@@ -18,106 +19,142 @@ from ..noise import Noise
 from . import params as P
 from .body import SimRobot
 
-__all__ = ["camera_blur", "infrared", "see_ball", "see_robots"]
+__all__ = ["FieldGeometry", "camera_blur", "infrared", "infrared_at", "see_ball", "see_robots"]
 
+# Bearings are wrapped to [-pi, pi) inline, as (angle + _PI) % _TWO_PI - _PI, and the
+# module's constants are module-level names: this code runs for every robot every frame.
+_PI = math.pi
 _TWO_PI = 2 * math.pi
 _HALF_HFOV = P.HFOV / 2
 _HALF_VFOV = P.VFOV / 2
-
-
-def _wrap(a: float) -> float:
-    return (a + math.pi) % _TWO_PI - math.pi
+_BALL_DROP = P.CAMERA_HEIGHT - P.BALL_RADIUS  # camera height over the ball's centre
+_ROBOT_DROP = P.CAMERA_HEIGHT - 0.15  # ... over a robot's, its centre taken 0.15 m up
+_BALL_RANGE = P.BALL_RANGE
+_ROBOT_RANGE = P.ROBOT_RANGE
+_MISS_BASE = P.MISS_BASE
+_MISS_PER_METRE = P.MISS_PER_METRE
+_BLUR_ONSET = P.BLUR_ONSET
+_BLUR_MISS = P.BLUR_MISS
+_DIST_SD_0, _DIST_SD_1, _DIST_SD_2 = P.DIST_SD
+_HEADING_SD_0, _HEADING_SD_1 = P.HEADING_SD
+_IR_RANGE = P.IR_RANGE
+_IR_SD = P.IR_SD
+_BALL_R2 = P.BALL_RADIUS * P.BALL_RADIUS
+_atan2, _hypot, _sqrt = math.atan2, math.hypot, math.sqrt
+_cos, _sin, _tan = math.cos, math.sin, math.tan
+_CAMERA_HEIGHT = P.CAMERA_HEIGHT
+# NamedTuples built in the frame loop: tuple.__new__(Cls, fields) makes the same tuple as
+# Cls(*fields) without the Python-level __new__ that namedtuple generates (all fields given).
+_new = tuple.__new__
 
 
 def camera_blur(robot: SimRobot) -> float:
     """Rad/s of camera rotation beyond the blur onset (0 when steady)."""
     rate = abs(robot.w + robot.pan_rate)
-    return rate - P.BLUR_ONSET if rate > P.BLUR_ONSET else 0.0
-
-
-def _in_view(robot: SimRobot, cx: float, cy: float, x: float, y: float, height: float,
-             max_range: float) -> Optional[float]:
-    """Horizontal camera distance to (x, y) if it lies in the field of view, else None."""
-    dx, dy = x - cx, y - cy
-    d = math.hypot(dx, dy)
-    if d > max_range or d < 1e-6:
-        return None
-    if abs(_wrap(math.atan2(dy, dx) - robot.a - robot.pan)) > _HALF_HFOV:
-        return None
-    # The target's centre seen from the camera: below the axis by its depression angle.
-    elevation = -math.atan2(P.CAMERA_HEIGHT - height, d)
-    if abs(elevation - robot.tilt) > _HALF_VFOV:
-        return None
-    return d
-
-
-def _camera(robot: SimRobot) -> tuple[float, float]:
-    return robot.x + P.CAMERA_FORWARD * robot.c, robot.y + P.CAMERA_FORWARD * robot.s
+    return rate - _BLUR_ONSET if rate > _BLUR_ONSET else 0.0
 
 
 def see_ball(robot: SimRobot, bx: float, by: float, rng: Noise) -> Optional[BallSighting]:
-    """A noisy sighting of the ball at (bx, by), or None if it is not seen this frame."""
+    """A noisy sighting of the ball at (bx, by), or None if it is not seen this frame.
+
+    Seen only inside the field of view (horizontal: around the head's pan; vertical:
+    around its tilt, at the ball centre's depression angle) and range; a sighting misses
+    with a probability growing with distance and motion blur.
+    """
     if robot.hold_joint is not None:
         return None  # under the chin, out of the camera's sight
-    cx, cy = _camera(robot)
-    d_cam = _in_view(robot, cx, cy, bx, by, P.BALL_RADIUS, P.BALL_RANGE)
-    if d_cam is None:
+    dx, dy = bx - robot.cam_x, by - robot.cam_y
+    d_cam = _hypot(dx, dy)
+    if d_cam > _BALL_RANGE or d_cam < 1e-6:
         return None
-    blur = camera_blur(robot)
-    miss = P.MISS_BASE + P.MISS_PER_METRE * d_cam + min(0.8, P.BLUR_MISS * blur)
-    if rng.random() < miss:
+    a = robot.a
+    if abs((_atan2(dy, dx) - a - robot.pan + _PI) % _TWO_PI - _PI) > _HALF_HFOV:
+        return None
+    if abs(-_atan2(_BALL_DROP, d_cam) - robot.tilt) > _HALF_VFOV:
+        return None
+    rate = abs(robot.w + robot.pan_rate)
+    blur = rate - _BLUR_ONSET if rate > _BLUR_ONSET else 0.0
+    blur_miss = _BLUR_MISS * blur
+    if rng.uniform() < _MISS_BASE + _MISS_PER_METRE * d_cam + (blur_miss if blur_miss < 0.8 else 0.8):
         return None
     dx, dy = bx - robot.x, by - robot.y
-    d = math.hypot(dx, dy)
-    heading = _wrap(math.atan2(dy, dx) - robot.a)
-    a, b, c = P.DIST_SD
-    sd_d = a + b * d + c * d * d
-    sd_h = P.HEADING_SD[0] + P.HEADING_SD[1] * d + 0.05 * blur
-    return BallSighting(max(0.0, d + rng.gauss(sd_d)), heading + rng.gauss(sd_h), sd_d, sd_h)
+    d = _hypot(dx, dy)
+    heading = (_atan2(dy, dx) - a + _PI) % _TWO_PI - _PI
+    sd_d = _DIST_SD_0 + _DIST_SD_1 * d + _DIST_SD_2 * d * d
+    sd_h = _HEADING_SD_0 + _HEADING_SD_1 * d + 0.05 * blur
+    normal = rng.normal
+    seen_d = d + normal() * sd_d
+    return _new(BallSighting, (seen_d if seen_d > 0.0 else 0.0, heading + normal() * sd_h, sd_d, sd_h))
 
 
-def see_robots(robot: SimRobot, others: list[SimRobot], rng: Noise) -> tuple[RobotSighting, ...]:
-    """Noisy sightings of the other robots inside the field of view."""
-    cx, cy = _camera(robot)
+def see_robots(robot: SimRobot, others: Sequence[SimRobot], rng: Noise) -> tuple[RobotSighting, ...]:
+    """Noisy sightings of the other robots inside the field of view (as for the ball)."""
+    cx, cy, x, y, a = robot.cam_x, robot.cam_y, robot.x, robot.y, robot.a
+    pan, tilt, team = robot.pan, robot.tilt, robot.team
+    uniform, normal = rng.uniform, rng.normal
     out = []
     for other in others:
-        d_cam = _in_view(robot, cx, cy, other.x, other.y, 0.15, P.ROBOT_RANGE)
-        if d_cam is None or rng.random() < P.MISS_BASE + P.MISS_PER_METRE * d_cam:
+        ox, oy = other.x, other.y
+        dx, dy = ox - cx, oy - cy
+        d_cam = _hypot(dx, dy)
+        if d_cam > _ROBOT_RANGE or d_cam < 1e-6:
             continue
-        dx, dy = other.x - robot.x, other.y - robot.y
-        d = math.hypot(dx, dy)
-        sd = 0.03 + 0.05 * d
-        out.append(RobotSighting(-1, other.team == robot.team, max(0.0, d + rng.gauss(sd)),
-                                 _wrap(math.atan2(dy, dx) - robot.a) + rng.gauss(0.03)))
+        if abs((_atan2(dy, dx) - a - pan + _PI) % _TWO_PI - _PI) > _HALF_HFOV:
+            continue
+        if abs(-_atan2(_ROBOT_DROP, d_cam) - tilt) > _HALF_VFOV:
+            continue
+        if uniform() < _MISS_BASE + _MISS_PER_METRE * d_cam:
+            continue
+        dx, dy = ox - x, oy - y
+        d = _hypot(dx, dy)
+        seen_d = d + normal() * (0.03 + 0.05 * d)
+        out.append(_new(RobotSighting, (-1, other.team == team, seen_d if seen_d > 0.0 else 0.0,
+                                        (_atan2(dy, dx) - a + _PI) % _TWO_PI - _PI + normal() * 0.03)))
     return tuple(out)
 
 
-def _ray_circle(ox: float, oy: float, dx: float, dy: float, cx: float, cy: float, r: float) -> float:
-    """Distance along the unit ray (ox, oy) + t (dx, dy) to a circle, or inf."""
-    fx, fy = ox - cx, oy - cy
-    b = fx * dx + fy * dy
-    c = fx * fx + fy * fy - r * r
-    disc = b * b - c
-    if disc < 0.0:
-        return math.inf
-    t = -b - math.sqrt(disc)
-    return t if t >= 0.0 else math.inf
+ROBOT_IR_RADIUS = 0.12  # m: a robot's body as the infrared beam sees it
+_ROBOT_R2 = ROBOT_IR_RADIUS * ROBOT_IR_RADIUS
 
 
-def infrared(robot: SimRobot, others: list[SimRobot], ball: tuple[float, float],
+class FieldGeometry(NamedTuple):
+    """The numbers of a FieldSpec the infrared ray needs, computed once per field."""
+
+    half_length: float
+    half_width: float
+    half_goal: float
+    goal_depth: float
+    walls: bool
+
+    @classmethod
+    def of(cls, spec: P.FieldSpec) -> FieldGeometry:
+        """The geometry of ``spec``."""
+        return cls(spec.length / 2, spec.width / 2, spec.goal_width / 2, spec.goal_depth, spec.walls)
+
+
+def infrared(robot: SimRobot, others: Sequence[SimRobot], ball: tuple[float, float],
              spec: P.FieldSpec, rng: Noise) -> float:
     """Distance along the head's pointing direction to a wall, a robot, the ball or the carpet.
 
     Robots count as circles of ``ROBOT_IR_RADIUS``; the ray meets the field's walls (or,
     through a goal mouth, the goal's back).
     """
-    ox, oy = _camera(robot)
+    return infrared_at(robot, others, ball[0], ball[1], FieldGeometry.of(spec), rng)
+
+
+def infrared_at(robot: SimRobot, others: Sequence[SimRobot], bx: float, by: float,
+                field: FieldGeometry, rng: Noise) -> float:
+    """:func:`infrared` with the ball at (bx, by) on a field's precomputed geometry."""
+    ox, oy = robot.cam_x, robot.cam_y
     a = robot.a + robot.pan
-    dx, dy = math.cos(a), math.sin(a)
-    reach = P.IR_RANGE
-    if robot.tilt < -0.05:  # pointing down: the beam meets the carpet
-        reach = min(reach, P.CAMERA_HEIGHT / math.tan(-robot.tilt))
-    half_l, half_w = spec.length / 2, spec.width / 2
+    dx, dy = _cos(a), _sin(a)
+    t = _IR_RANGE  # the nearest hit so far
+    tilt = robot.tilt
+    if tilt < -0.05:  # pointing down: the beam meets the carpet
+        carpet = _CAMERA_HEIGHT / _tan(-tilt)
+        if carpet < t:
+            t = carpet
+    half_l, half_w, half_goal, goal_depth, walls = field
     if dx > 1e-9:
         tx = (half_l - ox) / dx
     elif dx < -1e-9:
@@ -130,18 +167,30 @@ def infrared(robot: SimRobot, others: list[SimRobot], ball: tuple[float, float],
         ty = (-half_w - oy) / dy
     else:
         ty = math.inf
-    if tx < ty and abs(oy + tx * dy) < spec.goal_width / 2:
-        tx += spec.goal_depth / abs(dx)  # through the goal mouth to the goal's back
-    t = min(reach, tx, ty) if spec.walls else reach
+    if tx < ty and abs(oy + tx * dy) < half_goal:
+        tx += goal_depth / abs(dx)  # through the goal mouth to the goal's back
+    if walls:
+        if tx < t:
+            t = tx
+        if ty < t:
+            t = ty
+    # The first circle the unit ray meets at a distance t' >= 0 (t' = -b - sqrt(b^2 - c)).
     for other in others:
-        hit = _ray_circle(ox, oy, dx, dy, other.x, other.y, ROBOT_IR_RADIUS)
-        if hit < t:
-            t = hit
+        fx, fy = ox - other.x, oy - other.y
+        b = fx * dx + fy * dy
+        disc = b * b - (fx * fx + fy * fy - _ROBOT_R2)
+        if disc >= 0.0:
+            hit = -b - _sqrt(disc)
+            if 0.0 <= hit < t:
+                t = hit
     if robot.hold_joint is None:
-        hit = _ray_circle(ox, oy, dx, dy, ball[0], ball[1], P.BALL_RADIUS)
-        if hit < t:
-            t = hit
-    return min(P.IR_RANGE, max(0.0, t + rng.gauss(P.IR_SD)))
-
-
-ROBOT_IR_RADIUS = 0.12  # m: a robot's body as the infrared beam sees it
+        fx, fy = ox - bx, oy - by
+        b = fx * dx + fy * dy
+        disc = b * b - (fx * fx + fy * fy - _BALL_R2)
+        if disc >= 0.0:
+            hit = -b - _sqrt(disc)
+            if 0.0 <= hit < t:
+                t = hit
+    t += rng.normal() * _IR_SD
+    t = t if t > 0.0 else 0.0
+    return t if t < _IR_RANGE else _IR_RANGE

@@ -23,16 +23,21 @@ from skills.worldmodel import Sensors
 from ..noise import Noise
 from . import params as P
 from .body import SimRobot
-from .camera import infrared, see_ball, see_robots
+from .camera import FieldGeometry, infrared_at, see_ball, see_robots
 
 __all__ = ["Field2D", "FieldSpec"]
 
 FieldSpec = P.FieldSpec
+_DEFAULT_SPEC = FieldSpec()
 
 FRAME_TIME = 1.0 / P.FRAME_RATE
 _KEEP = P.POSE_ERROR_KEEP
 _POSE_KICK_XY = P.POSE_SD_XY * math.sqrt(1 - _KEEP * _KEEP)  # keeps the error's sd stationary
 _POSE_KICK_THETA = P.POSE_SD_THETA * math.sqrt(1 - _KEEP * _KEEP)
+_POSE_SD_XY, _POSE_SD_THETA = P.POSE_SD_XY, P.POSE_SD_THETA
+# NamedTuples built in the frame loop: tuple.__new__(Cls, fields) makes the same tuple as
+# Cls(*fields) without the Python-level __new__ that namedtuple generates (all fields given).
+_new = tuple.__new__
 
 
 class Field2D:
@@ -40,7 +45,7 @@ class Field2D:
 
     def __init__(
         self,
-        spec: FieldSpec = FieldSpec(),
+        spec: FieldSpec = _DEFAULT_SPEC,
         *,
         seed: int = 0,
         radio: Any = None,
@@ -61,6 +66,8 @@ class Field2D:
         self.controllers: dict[int, Robot] = {}
         self._start: dict[int, tuple[float, float, float]] = {}
         self._sensor_rng: dict[int, Noise] = {}
+        self._others: dict[int, tuple[SimRobot, ...]] = {}  # number -> every other robot
+        self._geometry = FieldGeometry.of(spec)
         self.commands: dict[int, Optional[Command]] = {}
         self.radio = radio
         self.referee = referee
@@ -85,14 +92,14 @@ class Field2D:
     # ----- construction ----------------------------------------------------------------
     def _build_walls(self) -> None:
         s = self.spec
-        L, W, g, d = s.length / 2, s.width / 2, s.goal_width / 2, s.goal_depth
+        hl, hw, g, d = s.length / 2, s.width / 2, s.goal_width / 2, s.goal_depth
         segments = []
         if s.walls:
-            segments += [((-L, -W), (L, -W)), ((-L, W), (L, W)),
-                         ((-L, -W), (-L, -g)), ((-L, g), (-L, W)),
-                         ((L, -W), (L, -g)), ((L, g), (L, W))]
+            segments += [((-hl, -hw), (hl, -hw)), ((-hl, hw), (hl, hw)),
+                         ((-hl, -hw), (-hl, -g)), ((-hl, g), (-hl, hw)),
+                         ((hl, -hw), (hl, -g)), ((hl, g), (hl, hw))]
         for side in (-1, 1):  # goal boxes: back and sides
-            x0, x1 = side * L, side * (L + d)
+            x0, x1 = side * hl, side * (hl + d)
             segments += [((x1, -g), (x1, g)), ((x0, -g), (x1, -g)), ((x0, g), (x1, g))]
         body = self.space.static_body
         for a, b in segments:
@@ -116,6 +123,7 @@ class Field2D:
         self.robots.append(robot)
         self._start[number] = pose
         self._sensor_rng[number] = Noise(self.rng.getrandbits(64))
+        self._others = {r.number: tuple(o for o in self.robots if o is not r) for r in self.robots}
         if controller is not None:
             self.controllers[number] = controller
         if self.radio is not None:
@@ -163,39 +171,44 @@ class Field2D:
 
     def sense(self, robot: SimRobot) -> Sensors:
         """This frame's raw sensor readings for ``robot``."""
-        rng = self._sensor_rng[robot.number]
-        others = [r for r in self.robots if r is not robot]
+        number = robot.number
+        rng = self._sensor_rng[number]
+        others = self._others[number]
+        normal = rng.normal
         e = robot.pose_error
-        e[0] = _KEEP * e[0] + rng.gauss(_POSE_KICK_XY)
-        e[1] = _KEEP * e[1] + rng.gauss(_POSE_KICK_XY)
-        e[2] = _KEEP * e[2] + rng.gauss(_POSE_KICK_THETA)
-        pose = Pose(robot.x + e[0], robot.y + e[1], robot.a + e[2], P.POSE_SD_XY, P.POSE_SD_THETA)
-        radio = self.radio.receive(robot.number, self.frame) if self.radio is not None else ()
-        return Sensors(
-            self.frame, self.time, see_ball(robot, self.bx, self.by, rng),
+        e[0] = ex = _KEEP * e[0] + normal() * _POSE_KICK_XY
+        e[1] = ey = _KEEP * e[1] + normal() * _POSE_KICK_XY
+        e[2] = et = _KEEP * e[2] + normal() * _POSE_KICK_THETA
+        pose = _new(Pose, (robot.x + ex, robot.y + ey, robot.a + et, _POSE_SD_XY, _POSE_SD_THETA))
+        radio = self.radio.receive(number, self.frame) if self.radio is not None else ()
+        bx, by = self.bx, self.by
+        return _new(Sensors, (
+            self.frame, self.time, see_ball(robot, bx, by, rng),
             see_robots(robot, others, rng) if others else (), robot.odometry, pose,
             robot.pan, robot.tilt, robot.mouth, robot.chin,
-            infrared(robot, others, (self.bx, self.by), self.spec, rng),
+            infrared_at(robot, others, bx, by, self._geometry, rng),
             robot.leg_load, robot.step_phase, robot.fallen, radio, robot.special,
-        )
+        ))
 
     def step(self, commands: Optional[dict[int, Command]] = None) -> None:
         """Run one behaviour frame: controllers think, commands apply, physics runs."""
-        self.frame += 1
-        self.time = self.frame * FRAME_TIME
+        self.frame = frame = self.frame + 1
+        self.time = frame * FRAME_TIME
         self.events = []
         radio = self.radio
         given = commands or {}
+        controllers, issued, sense = self.controllers, self.commands, self.sense
         for robot in self.robots:
-            controller = self.controllers.get(robot.number)
+            number = robot.number
+            controller = controllers.get(number)
             if controller is not None:
-                command: Optional[Command] = controller.step(self.sense(robot))
+                command: Optional[Command] = controller.step(sense(robot))
                 if radio is not None:
                     for payload, size in controller.radio_out:
-                        radio.send(robot.number, payload, self.frame, size)
+                        radio.send(number, payload, frame, size)
             else:
-                command = given.get(robot.number)
-            self.commands[robot.number] = command
+                command = given.get(number)
+            issued[number] = command
             robot.kicked = None
             robot.apply(command, FRAME_TIME)
         dt = FRAME_TIME / self.substeps
