@@ -145,6 +145,7 @@ class Percept(NamedTuple):
     fallen: bool
     radio: tuple[RadioMessage, ...]
     special: Optional[str]
+    goal_fill: float = 0.0  # share of the camera image covered by goal colour (seed 4.3.1.5)
 
 
 def _finite(name: str, value: object) -> float:

@@ -86,6 +86,7 @@ class Sensors(NamedTuple):
     fallen: bool
     radio: tuple[RadioMessage, ...]
     special: Optional[str]
+    goal_fill: float = 0.0  # share of the image covered by goal colour
 
 
 class _Track:
@@ -153,7 +154,7 @@ class WorldModel:
             self._teammate_list(px, py, theta, now) if self._teammates else (),
             self._opponent_list(px, py, theta) if self._opponents else (),
             s.head_pan, s.head_tilt, s.mouth, s.chin, s.infrared,
-            s.leg_load, s.step_phase, s.fallen, user_radio, s.special,
+            s.leg_load, s.step_phase, s.fallen, user_radio, s.special, s.goal_fill,
         ))
 
     def _move_ball(self, odometry: tuple[float, float, float], dt: float, keep: float) -> None:

@@ -60,7 +60,7 @@ class SimRobot:
         "_pan_target", "_tilt_target", "a", "body", "c", "cam_x", "cam_y", "control", "fallen",
         "gear", "group", "hold_filter", "hold_joint", "hold_y", "indicators", "kicked", "leg_load",
         "limits", "mouth", "mouth_command", "number", "odometry", "pan", "pan_rate", "pivot",
-        "pose_error", "rng", "s", "shape", "space", "special", "special_frame", "step_phase",
+        "pose_error", "rng", "s", "shape", "space", "special", "special_cw", "special_frame", "special_phase", "step_phase",
         "team", "tilt", "v_forward", "v_left", "v_turn", "w", "x", "y",
     )
 
@@ -116,6 +116,8 @@ class SimRobot:
         self.mouth = 0.0
         self.special: Optional[str] = None
         self.special_frame = 0
+        self.special_phase = 0.0
+        self.special_cw = False
         self.step_phase = 0.0
         self.leg_load = 0.0
         self.odometry = (0.0, 0.0, 0.0)
@@ -167,6 +169,10 @@ class SimRobot:
             if special is not None and self.special is None:
                 self.special = special
                 self.special_frame = 0
+                # The kick's quality is set by the walk step at which it is triggered
+                # (seed 4.3.1.8), and by the direction the robot was turning.
+                self.special_phase = self.step_phase
+                self.special_cw = self.v_turn < 0
             if walk is not None:
                 fwd, left, turn = walk
             if pan is not None:
@@ -205,6 +211,8 @@ class SimRobot:
         target = self.mouth_command
         if self.hold_joint is not None and target > _MOUTH_BLOCKED:
             target = _MOUTH_BLOCKED  # the ball under the chin stops the jaw (seed 4.3.1.2)
+            if mouth > _MOUTH_BLOCKED:
+                mouth = _MOUTH_BLOCKED
         self.mouth = target if mouth == target else _approach(mouth, target, _MOUTH_SPEED * dt)
 
     # ----- after the physics of one frame ----------------------------------------------------
@@ -249,6 +257,8 @@ class SimRobot:
         joint.error_bias = 0.1 ** 60  # pull the ball into its slot within a few substeps
         self.space.add(joint)
         self.hold_joint = joint
+        if self.mouth > P.MOUTH_BLOCKED:
+            self.mouth = P.MOUTH_BLOCKED  # the jaw comes to rest on the ball
         for shape in ball.shapes:
             shape.filter = self.hold_filter
 
@@ -295,10 +305,17 @@ class SimRobot:
         ball.velocity = (vx + v * math.cos(heading), vy + v * math.sin(heading))
         self.kicked = (name, strength, direction + error)
 
-    def kick_strength(self, name: str) -> float:
-        """How well a kick fired now hits: best at the seed's good walk steps (4.3.1.8)."""
-        step = self.step_phase * P.STEPS_PER_CYCLE
-        turning = "cw" if self.v_turn < 0 else "ccw"
+    def kick_strength(self, name: str, phase: Optional[float] = None,
+                      clockwise: Optional[bool] = None) -> float:
+        """How well a kick triggered at walk ``phase`` hits: best at the seed's good steps (4.3.1.8).
+
+        Defaults: the phase and turning direction at which the running special action was
+        triggered.
+        """
+        phase = self.special_phase if phase is None else phase
+        clockwise = self.special_cw if clockwise is None else clockwise
+        step = phase * P.STEPS_PER_CYCLE
+        turning = "cw" if clockwise else "ccw"
         goods = P.GOOD_STEPS.get((name, turning), (0, 40))
         cycle = P.STEPS_PER_CYCLE
         off = min(min(abs(step - g) % cycle, cycle - abs(step - g) % cycle) for g in goods)

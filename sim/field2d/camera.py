@@ -19,7 +19,9 @@ from ..noise import Noise
 from . import params as P
 from .body import SimRobot
 
-__all__ = ["FieldGeometry", "camera_blur", "infrared", "infrared_at", "see_ball", "see_robots"]
+__all__ = [
+    "FieldGeometry", "camera_blur", "goal_fill", "infrared", "infrared_at", "see_ball", "see_robots",
+]
 
 # Bearings are wrapped to [-pi, pi) inline, as (angle + _PI) % _TWO_PI - _PI, and the
 # module's constants are module-level names: this code runs for every robot every frame.
@@ -43,6 +45,10 @@ _BALL_R2 = P.BALL_RADIUS * P.BALL_RADIUS
 _atan2, _hypot, _sqrt = math.atan2, math.hypot, math.sqrt
 _cos, _sin, _tan = math.cos, math.sin, math.tan
 _CAMERA_HEIGHT = P.CAMERA_HEIGHT
+_CHIN_BLIND_TILT = P.CHIN_BLIND_TILT
+_CHIN_BLIND_RANGE = P.CHIN_BLIND_RANGE
+_GOAL_SIGHT = P.GOAL_SIGHT
+_GOAL_RAYS = tuple((i / (P.GOAL_RAYS - 1) - 0.5) * P.HFOV for i in range(P.GOAL_RAYS))
 # NamedTuples built in the frame loop: tuple.__new__(Cls, fields) makes the same tuple as
 # Cls(*fields) without the Python-level __new__ that namedtuple generates (all fields given).
 _new = tuple.__new__
@@ -70,8 +76,11 @@ def see_ball(robot: SimRobot, bx: float, by: float, rng: Noise) -> Optional[Ball
     a = robot.a
     if abs((_atan2(dy, dx) - a - robot.pan + _PI) % _TWO_PI - _PI) > _HALF_HFOV:
         return None
-    if abs(-_atan2(_BALL_DROP, d_cam) - robot.tilt) > _HALF_VFOV:
+    tilt = robot.tilt
+    if abs(-_atan2(_BALL_DROP, d_cam) - tilt) > _HALF_VFOV:
         return None
+    if tilt < _CHIN_BLIND_TILT and d_cam < _CHIN_BLIND_RANGE:
+        return None  # head pushed down: the chin and mouth hide a ball right below
     rate = abs(robot.w + robot.pan_rate)
     blur = rate - _BLUR_ONSET if rate > _BLUR_ONSET else 0.0
     blur_miss = _BLUR_MISS * blur
@@ -194,3 +203,41 @@ def infrared_at(robot: SimRobot, others: Sequence[SimRobot], bx: float, by: floa
     t += rng.normal() * _IR_SD
     t = t if t > 0.0 else 0.0
     return t if t < _IR_RANGE else _IR_RANGE
+
+
+def goal_fill(robot: SimRobot, field: FieldGeometry) -> float:
+    """Share of the camera's width that sees a goal's coloured walls up close (0 to 1).
+
+    ``GOAL_RAYS`` rays across the horizontal field of view; a ray counts when the first
+    wall it meets within ``GOAL_SIGHT`` is a goal's back or side wall. Inside a goal box,
+    facing its back, this is 1 (the seed's "sees almost nothing except the goal colour").
+    """
+    ox, oy = robot.cam_x, robot.cam_y
+    half_l, _half_w, half_goal, depth, _walls = field
+    if abs(ox) < half_l - _GOAL_SIGHT:
+        return 0.0
+    side = 1.0 if ox > 0 else -1.0
+    back = side * (half_l + depth)
+    heading = robot.a + robot.pan
+    hits = 0
+    for offset in _GOAL_RAYS:
+        a = heading + offset
+        dx, dy = _cos(a), _sin(a)
+        best = _GOAL_SIGHT
+        coloured = False
+        if dx * side > 1e-9:  # toward the goal end: the back wall, or the field wall beside the mouth
+            t = (back - ox) / dx
+            if 0.0 <= t < best and abs(oy + t * dy) <= half_goal:
+                best, coloured = t, True
+            t = (side * half_l - ox) / dx
+            if 0.0 <= t < best and abs(oy + t * dy) > half_goal:
+                best, coloured = t, False
+        if abs(dy) > 1e-9:  # the goal's side walls
+            for wall_y in (half_goal, -half_goal):
+                t = (wall_y - oy) / dy
+                if 0.0 <= t < best:
+                    x = ox + t * dx
+                    if side * half_l <= side * x <= side * half_l + depth:
+                        best, coloured = t, True
+        hits += coloured
+    return hits / len(_GOAL_RAYS)

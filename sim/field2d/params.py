@@ -48,6 +48,10 @@ BLUR_ONSET = 1.5  # rad/s of camera rotation where motion blur starts
 BLUR_MISS = 0.35  # extra miss probability per rad/s beyond the onset (capped at 0.8)
 DIST_SD = (0.02, 0.03, 0.02)  # distance sd = a + b d + c d^2 (m)
 HEADING_SD = (0.015, 0.01)  # heading sd = a + b d (rad)
+CHIN_BLIND_TILT = -1.0  # rad: with the head pushed down this far ...
+CHIN_BLIND_RANGE = 0.15  # m: ... a ball this close to the camera is hidden by chin and mouth
+GOAL_SIGHT = 0.6  # m: goal walls nearer than this fill the image with goal colour
+GOAL_RAYS = 7  # rays across the image for the goal-colour share
 IR_RANGE = 0.90  # m, the ERS-7 head's far infrared sensor
 IR_SD = 0.01  # m
 

@@ -23,7 +23,7 @@ from skills.worldmodel import Sensors
 from ..noise import Noise
 from . import params as P
 from .body import SimRobot
-from .camera import FieldGeometry, infrared_at, see_ball, see_robots
+from .camera import FieldGeometry, goal_fill, infrared_at, see_ball, see_robots
 
 __all__ = ["Field2D", "FieldSpec"]
 
@@ -188,6 +188,7 @@ class Field2D:
             robot.pan, robot.tilt, robot.mouth, robot.chin,
             infrared_at(robot, others, bx, by, self._geometry, rng),
             robot.leg_load, robot.step_phase, robot.fallen, radio, robot.special,
+            goal_fill(robot, self._geometry),
         ))
 
     def step(self, commands: Optional[dict[int, Command]] = None) -> None:

@@ -121,12 +121,11 @@ def test_raising_the_head_releases_and_a_kick_sends_the_ball_off():
 def test_kick_strength_follows_the_walk_step_table():
     world = Field2D(seed=2)
     robot = world.add_robot(1, 0, (0.0, 0.0, 0.0))
-    robot.v_turn = -1.0  # turning clockwise
-    robot.step_phase = 19 / 80  # a good step for upenn_left turning clockwise (seed 4.3.1.8)
-    good = robot.kick_strength("upenn_left")
-    robot.step_phase = 40 / 80
-    bad = robot.kick_strength("upenn_left")
+    # 19 is a good step for upenn_left out of a clockwise turn (seed 4.3.1.8); 40 is not.
+    good = robot.kick_strength("upenn_left", 19 / 80, clockwise=True)
+    bad = robot.kick_strength("upenn_left", 40 / 80, clockwise=True)
     assert good > 0.99 and bad < 0.5
+    assert robot.kick_strength("upenn_left", 43 / 80, clockwise=False) > 0.99
 
 
 def test_pushing_a_wall_raises_the_leg_load_and_stalls():
