@@ -60,7 +60,8 @@ class SimRobot:
         "_pan_target", "_tilt_target", "a", "body", "c", "cam_x", "cam_y", "control", "fallen",
         "gear", "group", "hold_filter", "hold_joint", "hold_y", "indicators", "kicked", "leg_load",
         "limits", "mouth", "mouth_command", "number", "odometry", "pan", "pan_rate", "pivot",
-        "pose_error", "rng", "s", "shape", "space", "special", "special_cw", "special_frame", "special_phase", "step_phase",
+        "pose_error", "rng", "s", "shape", "space", "special", "special_cw", "special_frame",
+        "special_phase", "step_phase",
         "team", "tilt", "v_forward", "v_left", "v_turn", "w", "x", "y",
     )
 
