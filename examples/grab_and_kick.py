@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import math
 
+from actionkit import Action, Decision
 from sim.field2d import Field2D
 from sim.replay import write_replay
 from sim.runner import play
@@ -21,6 +22,28 @@ from skills.robot import Robot
 from skills.runtograb import RunToGrabBall
 
 TARGET = (1.8, -1.0)  # m, a point on the field to pass to
+
+
+class Once(Action):
+    """Run ``job`` once; when it ends, stand and watch (a Brain would restart its root)."""
+
+    def __init__(self, job: Action) -> None:
+        super().__init__("Once")
+        self.subState = job
+        self.finished = False
+
+    def decideNextAction(self) -> Decision:
+        if not self.finished and self.runSubState() is not None:
+            self.finished = True
+        if self.finished:
+            self.frame.command.walk(0.0, 0.0, 0.0)
+            self.frame.command.head(0.0, -0.3)
+        return None
+
+
+def _miss(points: list[tuple[float, float]]) -> float:
+    """Closest the ball came to TARGET."""
+    return min(math.hypot(x - TARGET[0], y - TARGET[1]) for x, y in points)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -33,7 +56,7 @@ def main(argv: list[str] | None = None) -> int:
     world = Field2D(seed=args.seed)
     root = RunToGrabBall() >> TurnKick(TARGET)
     root.name = "GrabAndKick"
-    robot = Robot(root, 1, name="kicker")
+    robot = Robot(Once(root), 1, name="kicker")
     body = world.add_robot(1, 0, (-1.5, 0.6, 0.0), robot)
     world.place_ball(0.0, 0.0)
     shown = []
@@ -47,10 +70,13 @@ def main(argv: list[str] | None = None) -> int:
             print(f"frame {w.frame:4d}  {robot.brain.active_path():60s} {held}")
 
     world.observers.append(report)
+    shots: list[tuple[float, float]] = []
+    world.observers.append(lambda w: shots.append((w.bx, w.by)) if not body.holding else None)
     result = play(world, 12.0, trace=args.trace, players={1: "kicker"})
     bx, by = world.bx, world.by
     aim = math.degrees(math.atan2(TARGET[1] - 0.0, TARGET[0] - 0.0))
     print(f"\nball ended at ({bx:.2f}, {by:.2f}); target {TARGET}; pipeline outcome: {root.outcome}")
+    print(f"ball passed {_miss(shots):.2f} m from the target" if shots else "no kick")
     print(f"{result.seconds:.0f} s simulated in {result.wall_time:.2f} s; trace: {args.trace}")
     size = write_replay(args.trace, args.replay)
     print(f"replay page: {args.replay} ({size / 1e3:.0f} kB); target bearing from the centre {aim:.0f} deg")

@@ -39,6 +39,7 @@ GRAB_FRAMES = 3  # consecutive frames (seed 4.3.1.3: "say 3, consecutive frames"
 APPROACH_UNDER = 0.55  # m from the camera: hover -> approach ...
 HOVER_OVER = 0.70  # ... and back (hysteresis, seed 3.3.5)
 WALL_MARGIN = 0.10  # m between ball and wall under which the robot gets behind it first
+WALL_HYSTERESIS = 0.08  # m: the ball must be this much farther out before that is undone
 BEHIND_DISTANCE = 0.40  # m: where GetBehindBall stands, on the field side of the ball
 STUCK_LOAD = 0.8  # leg load (PWM duty share) that means pushing something
 STUCK_FRAMES = 45  # frames (1.5 s) of high load without progress
@@ -81,6 +82,11 @@ class HoverToBall(Action):
         return None
 
 
+def wall_gap(x: float, y: float, half_length: float, half_width: float) -> float:
+    """Distance from a ball centred at (x, y) to the nearest wall, surface to wall (m)."""
+    return min(half_length - abs(x), half_width - abs(y)) - 0.042
+
+
 def wall_normal(x: float, y: float, half_length: float, half_width: float,
                 margin: float) -> Optional[tuple[float, float]]:
     """Unit vector from the nearby wall(s) into the field, if (x, y) is within ``margin``."""
@@ -111,7 +117,7 @@ class GetBehindBall(Action):
         command: Command = self.frame.command
         ball, pose = percept.ball, percept.pose
         normal = wall_normal(ball.field_x, ball.field_y, self.half_length, self.half_width,
-                             WALL_MARGIN + 0.042)
+                             WALL_MARGIN + WALL_HYSTERESIS + 0.042)
         if normal is None:
             return DONE
         tx, ty = ball.field_x + normal[0] * BEHIND_DISTANCE, ball.field_y + normal[1] * BEHIND_DISTANCE
@@ -146,15 +152,22 @@ class RunToGrabBall(Action):
         self.approach = ApproachingBall(slowdown_distance=HOVER_OVER + 0.05, stop_distance=0.07)
         self.grab = GrabBall()
         self.near = Band(self._distance, APPROACH_UNDER, HOVER_OVER)
+        # Near-wall with hysteresis too, or a ball on the margin flips hover and get-behind.
+        self.at_wall = Band(self._wall_gap, WALL_MARGIN, WALL_MARGIN + WALL_HYSTERESIS)
         self.stuck = StuckCheck()
         self.ready = 0
         self.tries = 0
         self.behind_done = False
 
+    def _wall_gap(self) -> float:
+        ball = self.frame.percept.ball
+        return wall_gap(ball.field_x, ball.field_y, self.behind.half_length, self.behind.half_width)
+
     def _distance(self) -> float:
         return head_distance(self.frame.percept.ball, self.frame.command.limits)
 
     def beginAction(self) -> None:
+        self.at_wall.active = False
         self.subState = self.find
         self.ready = 0
         self.tries = 0
@@ -182,8 +195,7 @@ class RunToGrabBall(Action):
         d = self._distance()
         if self.stuck.update(percept.leg_load, d):
             return fail("stuck: legs pushing hard and no progress toward the ball")
-        near_wall = wall_normal(ball.field_x, ball.field_y, self.behind.half_length,
-                                self.behind.half_width, WALL_MARGIN + 0.042) is not None
+        near_wall = self.at_wall()
         if near_wall and not self.behind_done and d > 0.2:
             self.subState = self.behind
             if self.runSubState() is not None:
