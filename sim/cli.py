@@ -16,12 +16,13 @@ from actionkit.trace import load_jsonl
 
 from .radio import RadioConfig
 from .replay import write_replay
-from .runner import PlayerError, build_world, load_player, play
+from .runner import TASKS, PlayerError, build_world, load_player, play
 from .trace import TRACE_FORMAT, read_trace, robot_events
 
 __all__ = ["main"]
 
 LONG_RUN = 60.0  # s of game time from which a progress bar is shown
+DEFAULT_TAKERS = "players.takers"  # the hand-coded takers of skills.keepaway.baselines
 
 
 def _run(args: argparse.Namespace, console: Console) -> int:
@@ -35,8 +36,14 @@ def _run(args: argparse.Namespace, console: Console) -> int:
         console.print(f"[bold]{player.name}[/]: ", end="")
         console.print(player.doc or "(no docstring)", markup=False, highlight=False, soft_wrap=True)
     radio = RadioConfig(delay=args.radio_delay, loss=args.radio_loss)
-    world = build_world(team, args.robots, opponents, args.opponent_robots if opponents else 0,
-                        seed=args.seed, radio=radio)
+    if args.task != "game" and opponents is None:
+        opponents = load_player(DEFAULT_TAKERS)
+    try:
+        world = build_world(team, args.robots, opponents, args.opponent_robots if opponents else 0,
+                            seed=args.seed, radio=radio, task=args.task)
+    except (PlayerError, ValueError) as exc:
+        console.print(f"[red]error:[/] {exc}")
+        return 2
     names = {n: c.name for n, c in world.controllers.items()}
     trace_path = args.trace
     if args.replay and not trace_path:
@@ -56,7 +63,12 @@ def _run(args: argparse.Namespace, console: Console) -> int:
     for r in result.robots:
         table.add_row(r["name"], str(r["team"]), f"{r['walked_m']:.1f}", r["path"])
     console.print(table)
-    console.print(f"score {result.score[0]} : {result.score[1]}, events: {len(result.events)}")
+    if args.task == "game":
+        console.print(f"score {result.score[0]} : {result.score[1]}, events: {len(result.events)}")
+    else:
+        mean, half, n = result.episode_stats()
+        console.print(f"{args.task}: {n} episodes, mean episode {mean:.2f} s "
+                      f"(95 % confidence interval +- {half:.2f} s)")
     for frame, event in result.events[:10]:
         console.print(f"  frame {frame}: {event}")
     if trace_path:
@@ -116,6 +128,8 @@ def main(argv: Optional[list[str]] = None) -> int:
     run.add_argument("--radio-delay", type=int, default=2, help="radio delay in frames")
     run.add_argument("--radio-loss", type=float, default=0.05, help="radio loss probability")
     run.add_argument("--replay", help="also write the replay page (HTML) to this file")
+    run.add_argument("--task", choices=sorted(TASKS), default="game",
+                     help="a plain game, or keepaway (keepers = PLAYER, takers = --opponents)")
     replay = sub.add_parser("replay", help="turn a run's trace into a self-contained HTML replay page")
     replay.add_argument("trace", help="trace file written by 'actionkit run --trace'")
     replay.add_argument("-o", "--output", default="replay.html", help="HTML file to write")

@@ -22,7 +22,7 @@ from typing import Any, Optional
 from actionkit import Action
 from skills.robot import FRAME_RATE, Robot, RobotInfo
 
-from .field2d import Field2D, FieldSpec, GameReferee
+from .field2d import Field2D, FieldSpec, GameReferee, KeepawayReferee
 from .radio import Radio, RadioConfig
 from .trace import TraceWriter
 
@@ -99,10 +99,27 @@ class MatchResult:
     score: list[int]
     robots: list[dict[str, Any]] = field(default_factory=list)
     events: list[tuple[int, str]] = field(default_factory=list)
+    episodes: list[float] = field(default_factory=list)  # keepaway episode durations (s)
+
+    def episode_stats(self) -> tuple[float, float, int]:
+        """(mean episode seconds, half-width of its 95 % confidence interval, episodes)."""
+        return mean_ci(self.episodes)
 
     @property
     def realtime_factor(self) -> float:
         return self.seconds / self.wall_time if self.wall_time > 0 else math.inf
+
+
+def mean_ci(values: list[float]) -> tuple[float, float, int]:
+    """Mean, 95 % confidence half-width (normal approximation) and count of ``values``."""
+    n = len(values)
+    if n == 0:
+        return math.nan, math.nan, 0
+    mean = sum(values) / n
+    if n == 1:
+        return mean, math.inf, 1
+    sd = math.sqrt(sum((v - mean) ** 2 for v in values) / (n - 1))
+    return mean, 1.96 * sd / math.sqrt(n), n
 
 
 def _make(player: PlayerModule, info: RobotInfo) -> Action:
@@ -112,6 +129,28 @@ def _make(player: PlayerModule, info: RobotInfo) -> Action:
             f"player {player.name}: make_root returned {root!r}, not an Action instance"
         )
     return root
+
+
+TASKS = {"game": None, "keepaway-2v1": (2, 1), "keepaway-3v2": (3, 2)}
+"""Tasks for ``--task``: a plain game, or keepaway with (keepers, takers)."""
+
+KEEPAWAY_REGION = 3.0  # m: the keepaway square. The standard benchmark's 20 m square for
+# RoboCup simulated players (about 1 m/s) shrinks with the ERS-7's speed (0.34 m/s) to
+# about 7 m; this field is 3.6 m wide, so the largest square inside the walls with room to
+# walk around its edge is used.
+
+
+def keepaway_poses(keepers: int, takers: int, size: float) -> tuple[list[tuple[float, float, float]],
+                                                                     list[tuple[float, float, float]],
+                                                                     tuple[float, float]]:
+    """Start poses for keepers (corners, facing the centre), takers (the last corner) and the ball."""
+    h = size / 2 - 0.35
+    corners = [(-h, -h), (h, -h), (h, h), (-h, h)]
+    keeper_poses = [(x, y, math.atan2(-y, -x)) for x, y in corners[:keepers]]
+    tx, ty = corners[3]
+    taker_poses = [(tx + 0.3 * i, ty - 0.3 * i, math.atan2(-ty, -tx)) for i in range(takers)]
+    kx, ky = corners[0]
+    return keeper_poses, taker_poses, (kx + 0.45, ky + 0.45)
 
 
 def build_world(
@@ -125,24 +164,43 @@ def build_world(
     radio: RadioConfig = RadioConfig(),
     task: str = "game",
 ) -> Field2D:
-    """A field with ``robots`` of ``team`` (team 0) and ``opponent_count`` of ``opponents``."""
-    if robots < 1:
-        raise ValueError(f"robots={robots}: at least one robot must play")
-    referee: Any = GameReferee() if task == "game" else None
+    """A field with ``robots`` of ``team`` (team 0) and ``opponent_count`` of ``opponents``.
+
+    For a keepaway task the counts come from the task and the opponents are the takers.
+    """
+    if task not in TASKS:
+        raise ValueError(f"task {task!r}: unknown; use one of {', '.join(TASKS)}")
     world = Field2D(spec, seed=seed, radio=Radio(radio, seed=seed + 1), referee=None)
+    referee: Any
+    region = 0.0
+    if task == "game":
+        if robots < 1:
+            raise ValueError(f"robots={robots}: at least one robot must play")
+        referee = GameReferee()
+        sides = [(0, team, start_poses(0, robots, spec))]
+        if opponents is not None and opponent_count:
+            sides.append((1, opponents, start_poses(1, opponent_count, spec)))
+    else:
+        keepers, takers = TASKS[task]  # type: ignore[misc]
+        if opponents is None:
+            raise ValueError(f"task {task}: needs a takers player (--opponents)")
+        region = KEEPAWAY_REGION
+        keeper_poses, taker_poses, ball = keepaway_poses(keepers, takers, region)
+        world.ball_start = ball
+        world.place_ball(*ball)
+        sides = [(0, team, keeper_poses), (1, opponents, taker_poses)]
+        referee = KeepawayReferee(region, tuple(range(keepers + 1, keepers + takers + 1)))
     number = 1
-    sides = [(0, team, robots)]
-    if opponents is not None and opponent_count:
-        sides.append((1, opponents, opponent_count))
-    for side, player, count in sides:
-        for index, pose in enumerate(start_poses(side, count, spec)):
-            info = RobotInfo(number, side, index, count, spec.length, spec.width, spec.goal_width)
+    for side, player, poses in sides:
+        count = len(poses)
+        for index, pose in enumerate(poses):
+            info = RobotInfo(number, side, index, count, spec.length, spec.width, spec.goal_width,
+                             region)
             controller = Robot(_make(player, info), number, side, name=f"{player.name}{number}")
             world.add_robot(number, side, pose, controller)
             number += 1
-    if referee is not None:
-        world.referee = referee
-        referee.attach(world)
+    world.referee = referee
+    referee.attach(world)
     return world
 
 
@@ -188,4 +246,5 @@ def play(
             writer.close()
             world.observers.remove(writer)
     score = list(world.referee.score) if isinstance(world.referee, GameReferee) else [0, 0]
-    return MatchResult(frames, frames / FRAME_RATE, wall, score, stats, events)
+    episodes = list(world.referee.episodes) if isinstance(world.referee, KeepawayReferee) else []
+    return MatchResult(frames, frames / FRAME_RATE, wall, score, stats, events, episodes)

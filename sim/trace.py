@@ -70,6 +70,7 @@ class TraceWriter:
             "seed": world.seed,
             "field": asdict(world.spec),
             "hfov": P.HFOV,
+            "region": getattr(world.referee, "size", None),
             "radio_delay": radio.delay if radio is not None else 0,
             "robots": robots,
             "ball_fields": list(BALL_FIELDS),

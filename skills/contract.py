@@ -44,8 +44,9 @@ __all__ = [
     "RobotSeen",
 ]
 
-SPECIAL_ACTIONS = ("forward_kick", "upenn_left", "upenn_right", "release")
-"""Special actions a Command may request (seed 4.3.1.6-4.3.1.8 kicks, and releasing a held ball)."""
+SPECIAL_ACTIONS = ("forward_kick", "upenn_left", "upenn_right", "tap", "release")
+"""Special actions a Command may request: the seed's kicks (4.3.1.6-4.3.1.8), a soft ``tap`` for
+short passes, and releasing a held ball."""
 
 
 class CommandError(ValueError):

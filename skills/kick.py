@@ -40,8 +40,13 @@ GOOD_STEPS = {  # seed 4.3.1.8's table: the steps at which each kick works best
     ("upenn_left", "ccw"): (43, 80),
     ("forward_kick", "cw"): (0, 40),
     ("forward_kick", "ccw"): (0, 40),
+    ("tap", "cw"): (0, 40),  # ours: a soft pass, timed like the forward kick
+    ("tap", "ccw"): (0, 40),
 }
-KICK_DIRECTIONS = {"forward_kick": 0.0, "upenn_left": math.pi / 2, "upenn_right": -math.pi / 2}
+KICK_DIRECTIONS = {"forward_kick": 0.0, "upenn_left": math.pi / 2, "upenn_right": -math.pi / 2,
+                   "tap": 0.0}
+SHOTS = ("forward_kick", "upenn_left", "upenn_right")  # the strong kicks TurnKick picks from
+PASSES = ("tap",)  # a short pass
 STEP_WINDOW = 3.0  # steps either side of a good step that count as on time
 AIM_TOLERANCE = 0.10  # rad: turned far enough to fire at the next good step
 MIN_TURN = 0.6  # rad/s: keep stepping (the phase only advances while walking)
@@ -75,7 +80,7 @@ class TurnKick(Action):
     seed did, by kicking at different steps and keeping the best.
     """
 
-    def __init__(self, target: Target, kicks: tuple[str, ...] = tuple(KICK_DIRECTIONS),
+    def __init__(self, target: Target, kicks: tuple[str, ...] = SHOTS,
                  good_steps: StepTable = GOOD_STEPS, name: Optional[str] = None) -> None:
         super().__init__(name)
         self.target = target

@@ -21,7 +21,7 @@ __all__ = ["FRAME_RATE", "FRAME_TIME", "SHARE_EVERY", "Robot", "RobotInfo"]
 FRAME_RATE = 30.0  # Hz: one behaviour frame per camera frame on an ERS-7 (seed 3.3.2)
 FRAME_TIME = 1.0 / FRAME_RATE
 SHARE_EVERY = 3  # frames between world-model reports on the radio (10 Hz)
-REPORT_BYTES = 96  # bound on a world-model report's JSON size (7 rounded numbers)
+REPORT_BYTES = 140  # bound on a world-model report's JSON size (13 rounded numbers)
 
 
 class RobotInfo(NamedTuple):
@@ -37,6 +37,7 @@ class RobotInfo(NamedTuple):
     field_length: float
     field_width: float
     goal_width: float
+    region: float = 0.0  # side of the keepaway square centred on the field (0: a plain game)
 
     @property
     def attack_direction(self) -> float:

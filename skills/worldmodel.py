@@ -38,6 +38,8 @@ BALL_MAX_SPEED = 3.0  # m/s: faster estimates are noise
 OBSTACLE_CONFIDENCE_TAU = 2.0  # s, for remembered robots
 OBSTACLE_GATE = 0.4  # m: a sighting this close to a track updates it
 WM_KEY = "wm"  # radio payload key of world-model reports
+SHARED_OPPONENTS = 2  # opponents a report carries
+SHARED_OPPONENT_TRUST = 0.8  # a teammate's opponent counts a little less than our own sighting
 _TRACK_DROP = 0.05  # an opponent track this unsure is forgotten
 
 _INF = math.inf
@@ -113,15 +115,23 @@ class WorldModel:
 
     # ----- reports for teammates ------------------------------------------------------
     def report(self, frame: int) -> dict[str, list[float]]:
-        """This robot's pose and field ball with confidence, for the radio (~60 bytes)."""
+        """Pose, field ball and up to two opponents with confidences, for the radio (< 140 bytes).
+
+        ``[x, y, theta, ball_x, ball_y, ball_conf, frame, (opp_x, opp_y, opp_conf) * k]``:
+        the seed's wireless ball (4.4.4), and the supporter telling the attacker where the
+        opponent is (4.2.1).
+        """
         p = self._pose
         if self._conf > 0:
             fx, fy = self._ball_field()
             bx, by = round(fx, 3), round(fy, 3)
         else:
             bx = by = 0.0
-        return {WM_KEY: [round(p.x, 3), round(p.y, 3), round(p.theta, 3), bx, by,
-                         round(self._conf, 3), frame]}
+        out = [round(p.x, 3), round(p.y, 3), round(p.theta, 3), bx, by, round(self._conf, 3), frame]
+        if self._opponents:
+            for t in sorted(self._opponents, key=lambda t: -t.conf)[:SHARED_OPPONENTS]:
+                out += [round(t.x, 2), round(t.y, 2), round(t.conf, 2)]
+        return {WM_KEY: out}
 
     # ----- the per-frame update ----------------------------------------------------------
     def update(self, s: Sensors, frame_time: float) -> Percept:
@@ -204,10 +214,14 @@ class WorldModel:
 
     def _merge_report(self, sender: int, r: object, s: Sensors, frame_time: float) -> None:
         try:
-            x, y, _th, bx, by, conf, sent = map(float, r)  # type: ignore[call-overload]
+            values = list(map(float, r))  # type: ignore[call-overload]
+            x, y, _th, bx, by, conf, sent = values[:7]
         except (TypeError, ValueError):
             return  # a malformed report is ignored, never fatal
         age = max(s.frame - sent, 0.0) * frame_time
+        opp_keep = SHARED_OPPONENT_TRUST * math.exp(-age / OBSTACLE_CONFIDENCE_TAU)
+        for k in range(7, len(values) - 2, 3):
+            self._merge_opponent(values[k], values[k + 1], values[k + 2] * opp_keep)
         self._teammates[sender] = (x, y, math.exp(-age / OBSTACLE_CONFIDENCE_TAU), s.time)
         self._mates_sorted = None
         shared = conf * SHARED_BALL_TRUST * math.exp(-age / BALL_CONFIDENCE_TAU)
@@ -219,6 +233,21 @@ class WorldModel:
             self._vx = self._vy = 0.0
             self._var = 0.1 + p.sd_xy ** 2
             self._conf = shared
+
+    def _merge_opponent(self, fx: float, fy: float, conf: float) -> None:
+        """A teammate's opponent at (fx, fy): refresh a weaker track there, or start one."""
+        if not 0.0 < conf <= 1.0:
+            return
+        best = None
+        best_d = OBSTACLE_GATE
+        for t in self._opponents:
+            gap = math.hypot(t.x - fx, t.y - fy)
+            if gap < best_d:
+                best, best_d = t, gap
+        if best is None:
+            self._opponents.append(_Track(-1, fx, fy, conf))
+        elif best.conf < conf:
+            best.x, best.y, best.conf = fx, fy, conf
 
     def _see_robots(self, robots: tuple[RobotSighting, ...], px: float, py: float, c: float,
                     s: float, keep: float) -> None:

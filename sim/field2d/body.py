@@ -61,6 +61,7 @@ class SimRobot:
         "gear", "group", "hold_filter", "hold_joint", "hold_y", "indicators", "kicked", "leg_load",
         "limits", "mouth", "mouth_command", "number", "odometry", "pan", "pan_rate", "pivot",
         "pose_error", "rng", "s", "shape", "space", "special", "special_cw", "special_frame",
+        "frames", "held_since", "grab_ban_until",
         "special_phase", "step_phase",
         "team", "tilt", "v_forward", "v_left", "v_turn", "w", "x", "y",
     )
@@ -117,6 +118,9 @@ class SimRobot:
         self.mouth = 0.0
         self.special: Optional[str] = None
         self.special_frame = 0
+        self.frames = 0  # frames since the last reset, counted after each frame's physics
+        self.held_since = 0
+        self.grab_ban_until = 0
         self.special_phase = 0.0
         self.special_cw = False
         self.step_phase = 0.0
@@ -153,6 +157,16 @@ class SimRobot:
     @property
     def holding(self) -> bool:
         return self.hold_joint is not None
+
+    @property
+    def hold_seconds(self) -> float:
+        """How long the ball has been under the chin this grab (0 if not held)."""
+        return (self.frames - self.held_since) / P.FRAME_RATE if self.hold_joint is not None else 0.0
+
+    def take_ball(self, ball: pymunk.Body, ban_frames: int) -> None:
+        """A referee takes the ball away; the robot cannot grab again for ``ban_frames``."""
+        self.release(ball)
+        self.grab_ban_until = self.frames + ban_frames
 
     def to_local(self, x: float, y: float) -> tuple[float, float]:
         """Field point -> robot frame (x forward, y left), by the last frame's pose."""
@@ -220,6 +234,7 @@ class SimRobot:
     def after_physics(self, ball: pymunk.Body, dt: float) -> None:
         """Leg load, walk phase, odometry, holding and the special action's progress."""
         self.sync()
+        self.frames += 1
         load = abs(self.pivot.impulse) / (_TRACTION_FORCE * dt / _SUBSTEPS)
         self.leg_load = load if load < 1.0 else 1.0
         vf, vl, vt = self.v_forward, self.v_left, self.v_turn
@@ -247,6 +262,8 @@ class SimRobot:
             return
         if self.tilt > P.GRAB_TILT or self.mouth < P.GRAB_MOUTH_MIN or self.special is not None:
             return
+        if self.grab_ban_until > self.frames:
+            return  # a referee took the ball away a moment ago
         if _HALF <= lx <= _HALF + P.GRAB_REACH and abs(ly) <= P.GRAB_HALF_WIDTH:
             self.capture(ball, ly)
 
@@ -258,6 +275,7 @@ class SimRobot:
         joint.error_bias = 0.1 ** 60  # pull the ball into its slot within a few substeps
         self.space.add(joint)
         self.hold_joint = joint
+        self.held_since = self.frames
         if self.mouth > P.MOUTH_BLOCKED:
             self.mouth = P.MOUTH_BLOCKED  # the jaw comes to rest on the ball
         for shape in ball.shapes:

@@ -74,6 +74,7 @@ KICKS = {
     "forward_kick": (18, 7, 2.2, 0.0),
     "upenn_left": (20, 8, 2.8, math.pi / 2),
     "upenn_right": (20, 8, 2.8, -math.pi / 2),
+    "tap": (12, 4, 1.3, 0.0),  # a soft push with both front paws, for short passes
     "release": (4, 1, 0.0, 0.0),
 }
 KICK_REACH = (0.12, 0.33)  # m ahead of the body centre where a paw meets the ball
@@ -86,6 +87,8 @@ GOOD_STEPS = {
     ("upenn_left", "ccw"): (43, 80),
     ("forward_kick", "cw"): (0, 40),
     ("forward_kick", "ccw"): (0, 40),
+    ("tap", "cw"): (0, 40),
+    ("tap", "ccw"): (0, 40),
 }
 KICK_STEP_WIDTH = 8.0  # steps: strength falls off as exp(-(off/width)^2) from a good step
 KICK_MIN_STRENGTH = 0.35

@@ -6,7 +6,10 @@
 - :class:`KeepawayReferee`: keepers keep the ball inside a square region from takers.
   An episode ends when the ball leaves the region or a taker controls it (holds it, or
   has it within ``CONTROL_DISTANCE`` of its chest) for ``CONTROL_FRAMES`` frames running;
-  then everyone goes back to the start positions.
+  then everyone goes back to the start positions. A keeper may hold the ball under its
+  chin for ``HOLD_LIMIT`` seconds per grab (the legged league's rule); then the referee
+  takes it away and that robot cannot grab for ``REGRAB_BAN`` frames, so holding alone
+  cannot win.
 """
 
 from __future__ import annotations
@@ -20,10 +23,12 @@ from . import params as P
 if TYPE_CHECKING:
     from .world import Field2D
 
-__all__ = ["CONTROL_DISTANCE", "CONTROL_FRAMES", "GameReferee", "KeepawayReferee"]
+__all__ = ["CONTROL_DISTANCE", "CONTROL_FRAMES", "HOLD_LIMIT", "GameReferee", "KeepawayReferee"]
 
 CONTROL_FRAMES = 4  # a taker controlling the ball this many frames running ends an episode (issue 3)
 CONTROL_DISTANCE = P.BODY_LENGTH / 2 + P.BALL_RADIUS + 0.03  # m from the body centre
+HOLD_LIMIT = 3.0  # s a keeper may hold the ball per grab (legged league rule; issue 6)
+REGRAB_BAN = 30  # frames after the referee took the ball before that robot may grab again
 
 
 class GameReferee:
@@ -81,6 +86,10 @@ class KeepawayReferee:
             return
         controlled = False
         for robot in world.robots:
+            if robot.hold_joint is not None and robot.number not in self.takers:
+                if robot.hold_seconds >= HOLD_LIMIT:
+                    robot.take_ball(world.ball, REGRAB_BAN)
+                    world.events.append(f"robot {robot.number} held the ball {HOLD_LIMIT:.0f} s: released")
             if robot.number in self.takers:
                 px, py, _ = robot.pose
                 if robot.hold_joint is not None or math.hypot(x - px, y - py) < CONTROL_DISTANCE:

@@ -85,6 +85,7 @@ class Field2D:
         roll.max_force = P.BALL_MASS * P.ROLL_DECEL
         space.add(ball, shape, roll)
         self.bx = self.by = 0.0  # ball position at the end of the last frame
+        self.ball_start = (0.0, 0.0)  # where reset_positions puts the ball
         space.damping = P.BALL_DAMPING  # drag; negligible for robots, which their paws drive
         if referee is not None:
             referee.attach(self)
@@ -147,10 +148,10 @@ class Field2D:
         self.bx, self.by = x, y
 
     def reset_positions(self) -> None:
-        """Robots back to their start poses, ball to the centre (a kick-off or an episode reset)."""
+        """Robots back to their start poses, ball to its start (a kick-off or an episode reset)."""
         for r in self.robots:
             r.reset(self._start[r.number])
-        self.place_ball(0.0, 0.0)
+        self.place_ball(*self.ball_start)
 
     def set_start(self, number: int, pose: tuple[float, float, float]) -> None:
         self._start[number] = pose

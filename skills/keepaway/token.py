@@ -30,7 +30,7 @@ from typing import Any, Optional
 __all__ = ["HEARTBEAT_FRAMES", "TokenAgent", "token_messages"]
 
 HEARTBEAT_FRAMES = 5  # frames between the attacker's HOLDER announcements
-REQUEST_EVERY = 10  # frames between repeated token requests from one supporter
+REQUEST_EVERY = 5  # frames between repeated token requests from one supporter
 
 
 @dataclass
@@ -74,15 +74,15 @@ class TokenAgent:
                     self.requests.clear()
                 self._outbox.append({"ack": seq})  # always: the giver may have missed an ack
         elif "ack" in payload:
-            seq = _int(payload["ack"])
-            if seq is not None:
-                self._seen(seq)
+            acked = _int(payload["ack"])
+            if acked is not None:
+                self._seen(acked)
         elif "hd" in payload:
-            seq = _int(payload["hd"])
-            if seq is not None:
-                if self.holder and seq > self.held:
+            announced = _int(payload["hd"])
+            if announced is not None:
+                if self.holder and announced > self.held:
                     self.holder = False  # a newer holder exists: yield
-                self._seen(seq)
+                self._seen(announced)
         elif "rq" in payload and self.holder:
             self.requests.add(sender)
 

@@ -1,0 +1,146 @@
+"""Pieces every keepaway player uses: who is where, holding the ball, getting open, going somewhere."""
+
+from __future__ import annotations
+
+import math
+from typing import Optional
+
+from actionkit import Action, Decision
+
+from ..approach import turn_to
+from ..chase import look_at_ball
+from ..contract import Command, Percept, RobotSeen
+from ..holdturn import hold_ball
+from ..positioning import wrap_angle
+from .positioning import INSET
+
+__all__ = [
+    "BlockingHold",
+    "GetOpen",
+    "GoTo",
+    "ball_point",
+    "nearest_opponent",
+    "nearest_to_ball",
+    "known_teammates",
+    "lane_angle",
+]
+
+KNOWN = 0.15  # confidence above which a robot in the world model is used
+
+
+def ball_point(percept: Percept) -> tuple[float, float]:
+    return percept.ball.field_x, percept.ball.field_y
+
+
+def known_teammates(percept: Percept) -> list[RobotSeen]:
+    return [t for t in percept.teammates if t.confidence > KNOWN]
+
+
+def nearest_opponent(percept: Percept, to: Optional[tuple[float, float]] = None) -> Optional[RobotSeen]:
+    """The known opponent nearest ``to`` (default: this robot)."""
+    opponents = [o for o in percept.opponents if o.confidence > KNOWN]
+    if not opponents:
+        return None
+    if to is None:
+        return min(opponents, key=lambda o: o.distance)
+    return min(opponents, key=lambda o: math.hypot(o.x - to[0], o.y - to[1]))
+
+
+def nearest_to_ball(percept: Percept, margin: float = 0.0) -> bool:
+    """Is this robot (by ``margin`` m) nearer the ball than every teammate it knows of?"""
+    bx, by = ball_point(percept)
+    mine = math.hypot(bx - percept.pose.x, by - percept.pose.y)
+    return all(mine + margin <= math.hypot(bx - t.x, by - t.y) for t in known_teammates(percept))
+
+
+class GoTo(Action):
+    """Walk to a field point (set ``target`` each frame), facing the ball, head on the ball."""
+
+    def __init__(self, name: Optional[str] = None) -> None:
+        super().__init__(name)
+        self.target = (0.0, 0.0)
+
+    def decideNextAction(self) -> Decision:
+        percept: Percept = self.frame.percept
+        command: Command = self.frame.command
+        pose = percept.pose
+        tx, ty = self.target
+        dx, dy = tx - pose.x, ty - pose.y
+        c, s = math.cos(pose.theta), math.sin(pose.theta)
+        lx, ly = c * dx + s * dy, -s * dx + c * dy
+        distance = math.hypot(lx, ly)
+        limits = command.limits
+        face = math.atan2(percept.ball.field_y - pose.y, percept.ball.field_x - pose.x)
+        turn = turn_to(wrap_angle(face - pose.theta), limits)
+        if distance < 0.08:
+            command.walk(0.0, 0.0, turn)
+        else:
+            scale = min(1.0, distance / 0.4)
+            command.walk(limits.max_forward * scale * lx / distance,
+                         limits.max_left * scale * ly / distance, turn)
+        look_at_ball(command, percept)
+        return None
+
+
+class GetOpen(Action):
+    """Stand where a pass can reach this robot safely: the benchmark's GetOpen, simplified.
+
+    Candidates on a 3 x 3 grid inside the region; score = distance to the nearest taker
+    (capped) + openness of the lane from the ball - a little for the walk there.
+    """
+
+    def __init__(self, region: float, name: Optional[str] = None) -> None:
+        super().__init__(name)
+        h = region / 2 - INSET - 0.1
+        self.spots = [(x, y) for x in (-h, 0.0, h) for y in (-h, 0.0, h)]
+        self.go = GoTo("GoOpen")
+        self.subState = self.go
+
+    def decideNextAction(self) -> Decision:
+        percept: Percept = self.frame.percept
+        ball = ball_point(percept)
+        me = (percept.pose.x, percept.pose.y)
+        takers = [o for o in percept.opponents if o.confidence > KNOWN]
+        mates = known_teammates(percept)
+
+        def score(p: tuple[float, float]) -> float:
+            d_ball = math.hypot(p[0] - ball[0], p[1] - ball[1])
+            if d_ball < 0.6:
+                return -9.0
+            safe = min((math.hypot(p[0] - o.x, p[1] - o.y) for o in takers), default=2.0)
+            lane = min((lane_angle(ball, p, (o.x, o.y)) for o in takers), default=1.0)
+            crowd = min((math.hypot(p[0] - t.x, p[1] - t.y) for t in mates), default=2.0)
+            return (min(safe, 2.0) + 0.8 * min(lane, 1.0) + 0.3 * min(crowd, 1.0)
+                    - 0.25 * math.hypot(p[0] - me[0], p[1] - me[1]))
+
+        self.go.target = max(self.spots, key=score)
+        self.runSubState()
+        return None
+
+
+def lane_angle(frm: tuple[float, float], to: tuple[float, float], taker: tuple[float, float]) -> float:
+    """Angle at ``frm`` between the pass lane to ``to`` and the taker (rad, 0..pi)."""
+    a = math.atan2(to[1] - frm[1], to[0] - frm[0])
+    b = math.atan2(taker[1] - frm[1], taker[0] - frm[0])
+    return abs(wrap_angle(a - b))
+
+
+class BlockingHold(Action):
+    """Hold the ball under the chin, turning the body so it stays between ball and opponent.
+
+    The seed's BlockingDog (4.3.2.7): the ball is on the far side of the body from the
+    nearest opponent. Goes on until the caller decides otherwise.
+    """
+
+    def decideNextAction(self) -> Decision:
+        percept: Percept = self.frame.percept
+        command: Command = self.frame.command
+        hold_ball(command)
+        opponent = nearest_opponent(percept)
+        if opponent is None:
+            command.walk(0.0, 0.0, 0.0)
+            return None
+        away = wrap_angle(opponent.heading + math.pi)  # face away from the opponent
+        command.walk(0.0, 0.0, turn_to(away, command.limits, gain=1.5) if abs(away) > 0.3 else 0.0)
+        return None
+

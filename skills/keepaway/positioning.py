@@ -1,0 +1,85 @@
+"""Supporter positioning (seed 001, 4.4.2) and open-space helpers for keepaway.
+
+``support_position`` is the seed's final mix: right-triangle positioning in the general
+case (the right angle at the teammate with the ball, so the supporter sees teammate and
+opponent within 90 degrees), marking when the opponent is far, hanging back when the
+teammate is in danger, and pre-defined places when the opponent is in a corner. The
+rejected two-circle method is not built. Points are kept inside the keepaway square.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Optional
+
+__all__ = [
+    "DANGER_DISTANCE",
+    "MARK_DISTANCE",
+    "PASS_DISTANCE",
+    "clamp_to_region",
+    "support_position",
+]
+
+PASS_DISTANCE = 1.3  # m from the passer: the seed's D_KICK is 1.0 m (4.4.3); a tap rolls ~1.6 m
+MARK_DISTANCE = 1.6  # m: an opponent farther than this from the ball is marked instead
+DANGER_DISTANCE = 0.5  # m: an opponent this close to the teammate means "teammate in danger"
+HANG_BACK = 1.1  # m behind the teammate, away from the opponent
+MARK_SHARE = 0.45  # how far from the opponent toward the ball the marker stands
+CORNER = 0.5  # m from a region corner: the opponent is "in the corner"
+INSET = 0.3  # m kept from the region's edge
+
+
+Point = tuple[float, float]
+
+
+def clamp_to_region(p: Point, region: float, inset: float = INSET) -> Point:
+    """``p`` moved inside the square of side ``region`` centred at the origin."""
+    h = region / 2 - inset
+    return max(-h, min(h, p[0])), max(-h, min(h, p[1]))
+
+
+def support_position(ball: Point, opponent: Optional[Point], region: float, me: Point,
+                     side: int = 0) -> Point:
+    """Where a supporter should stand; ``side`` (0 or 1) picks one of the two triangle corners.
+
+    With two supporters, give them different sides so they spread out.
+    """
+    if opponent is None:
+        return clamp_to_region(_triangle(ball, (0.0, 0.0), me, side, region), region)
+    bx, by = ball
+    ox, oy = opponent
+    gap = math.hypot(ox - bx, oy - by)
+    h = region / 2
+    if abs(abs(ox) - h) < CORNER and abs(abs(oy) - h) < CORNER:
+        # Opponent in a corner: the two mid-edges away from it; the nearer of them.
+        spots = [(-math.copysign(h - INSET, ox), 0.0), (0.0, -math.copysign(h - INSET, oy))]
+        spots.sort(key=lambda s: math.hypot(s[0] - me[0], s[1] - me[1]))
+        return spots[0] if side == 0 else spots[-1]
+    if gap > MARK_DISTANCE:
+        # Marking: stand in the opponent's way to the ball.
+        return clamp_to_region((ox + MARK_SHARE * (bx - ox), oy + MARK_SHARE * (by - oy)), region)
+    if gap < DANGER_DISTANCE:
+        # Teammate in danger: hang back, keeping away from the opponent.
+        ux, uy = (bx - ox) / max(gap, 1e-6), (by - oy) / max(gap, 1e-6)
+        return clamp_to_region((bx + HANG_BACK * ux, by + HANG_BACK * uy), region)
+    return clamp_to_region(_triangle(ball, opponent, me, side, region), region)
+
+
+def _triangle(ball: Point, opponent: Point, me: Point, side: int, region: float) -> Point:
+    """The right-triangle point: PASS_DISTANCE from the ball, at right angles to the opponent's line."""
+    bx, by = ball
+    dx, dy = opponent[0] - bx, opponent[1] - by
+    n = math.hypot(dx, dy) or 1.0
+    px, py = -dy / n, dx / n  # perpendicular to ball -> opponent
+    a = (bx + PASS_DISTANCE * px, by + PASS_DISTANCE * py)
+    b = (bx - PASS_DISTANCE * px, by - PASS_DISTANCE * py)
+    h = region / 2 - INSET
+
+    def inside(p: Point) -> bool:
+        return abs(p[0]) <= h and abs(p[1]) <= h
+
+    options = [a, b] if side == 0 else [b, a]
+    good = [p for p in options if inside(p)] or options
+    if len(good) == 2 and side == 0:
+        return min(good, key=lambda p: math.hypot(p[0] - me[0], p[1] - me[1]))
+    return good[0]
