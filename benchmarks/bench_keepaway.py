@@ -1,0 +1,86 @@
+"""Keepaway on field2d: our keepers against the keepaway benchmark's keeper policies.
+
+Over the same seeds, mean episode duration for our token-passing keepers and for the
+benchmark's Random, Always Hold and Hand-coded keepers, all against the hand-coded
+takers, on 2 v 1 and 3 v 2, with radio loss 0 % and 30 % (delay 0.2 s). Prints a rich
+table (with a progress bar while it runs); the last line is JSON with each policy's mean
+episode seconds per task and loss, and ``ratio_3v2_vs_handcoded`` and
+``ratio_3v2_loss30_vs_handcoded`` (ours / Hand-coded).
+Run: python benchmarks/bench_keepaway.py [--quick] [--seeds N] [--seconds S]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from rich.console import Console
+from rich.progress import Progress
+from rich.table import Table
+
+from sim.radio import RadioConfig
+from sim.runner import build_world, load_player, mean_ci, play
+
+ROOT = Path(__file__).resolve().parents[1] / "players"
+POLICIES = {
+    "ours": "keepaway.py",
+    "random": "keepaway_random.py",
+    "hold": "keepaway_hold.py",
+    "handcoded": "keepaway_handcoded.py",
+}
+TASKS = ("keepaway-2v1", "keepaway-3v2")
+LOSSES = (0.0, 0.3)
+DELAY_FRAMES = 6  # 0.2 s
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="2 seeds x 60 s per cell")
+    parser.add_argument("--seeds", type=int, default=5)
+    parser.add_argument("--seconds", type=float, default=300.0, help="game time per seed")
+    args = parser.parse_args(argv)
+    seeds, seconds = (2, 60.0) if args.quick else (args.seeds, args.seconds)
+    takers = load_player(str(ROOT / "takers.py"))
+    players = {name: load_player(str(ROOT / f)) for name, f in POLICIES.items()}
+    cells = [(task, loss, name) for task in TASKS for loss in LOSSES for name in POLICIES]
+    results: dict[tuple[str, float, str], tuple[float, float, int]] = {}
+    console = Console(stderr=True)
+    with Progress(console=console, transient=True) as bar:
+        job = bar.add_task("keepaway", total=len(cells) * seeds)
+        for task, loss, name in cells:
+            episodes: list[float] = []
+            for seed in range(seeds):
+                world = build_world(players[name], 0, takers, 0, seed=seed, task=task,
+                                    radio=RadioConfig(delay=DELAY_FRAMES, jitter=0, loss=loss))
+                episodes += play(world, seconds).episodes
+                bar.advance(job)
+            results[(task, loss, name)] = mean_ci(episodes)
+    table = Table(title=f"keepaway on field2d: mean episode (s), {seeds} seeds x {seconds:.0f} s per cell")
+    table.add_column("task")
+    table.add_column("radio loss")
+    for name in POLICIES:
+        table.add_column(name, justify="right")
+    for task in TASKS:
+        for loss in LOSSES:
+            row = [task, f"{loss:.0%}"]
+            for name in POLICIES:
+                mean, half, n = results[(task, loss, name)]
+                row.append(f"{mean:.2f} +- {half:.2f} ({n})")
+            table.add_row(*row)
+    Console().print(table)
+    out: dict[str, object] = {"bench": "keepaway", "seeds": seeds, "seconds_per_seed": seconds}
+    for (task, loss, name), (mean, _, n) in results.items():
+        out[f"{task}_loss{int(loss * 100)}_{name}_s"] = round(mean, 3)
+        out[f"{task}_loss{int(loss * 100)}_{name}_episodes"] = n
+    for loss, key in ((0.0, "ratio_3v2_vs_handcoded"), (0.3, "ratio_3v2_loss30_vs_handcoded")):
+        ours = results[("keepaway-3v2", loss, "ours")][0]
+        base = results[("keepaway-3v2", loss, "handcoded")][0]
+        out[key] = round(ours / base, 3)
+    print(json.dumps(out))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
