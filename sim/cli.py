@@ -114,6 +114,29 @@ def _report(args: argparse.Namespace, console: Console) -> int:
     return 0
 
 
+def _session(args: argparse.Namespace, console: Console) -> int:
+    from .channel import CommandChannel
+    from .session import Session
+    from .session_console import run_console
+
+    try:
+        session = Session(args.player, task=args.task, robots=args.robots, opponents=args.opponents,
+                          opponent_robots=args.opponent_robots, seed=args.seed, speed=args.speed)
+    except (PlayerError, ValueError) as exc:
+        console.print(f"[red]error:[/] {exc}")
+        return 2
+    channel = CommandChannel(session, port=args.port).start()
+    console.print(f"[bold]{session.player.name}[/]: ", end="")
+    console.print(session.player.doc or "(no docstring)", markup=False, highlight=False, soft_wrap=True)
+    console.print(f"session on field2d, task {args.task}, speed {args.speed}x; command channel "
+                  f"127.0.0.1:{channel.port}; token for eval/exec: [bold]{session.token}[/]")
+    try:
+        run_console(session, console, interactive=console.is_terminal and not args.no_console)
+    finally:
+        channel.close()
+    return 0
+
+
 def main(argv: Optional[list[str]] = None) -> int:
     parser = argparse.ArgumentParser(prog="actionkit", description="actionkit: robot behaviours as actions")
     sub = parser.add_subparsers(dest="command", required=True)
@@ -136,8 +159,21 @@ def main(argv: Optional[list[str]] = None) -> int:
     report = sub.add_parser("trace-report", help="anomalies in a trace: never-run actions, chattering")
     report.add_argument("trace", help="a run's trace, or a TraceRecorder JSON Lines file")
     report.add_argument("--chatter", type=int, default=5, help="runs this short count as chattering")
+    live = sub.add_parser("session", help="a live session: edit the player while it plays")
+    live.add_argument("player", help="player module: a path or a dotted name")
+    live.add_argument("--sim", choices=["field2d"], default="field2d")
+    live.add_argument("--task", choices=sorted(TASKS), default="game")
+    live.add_argument("--robots", type=int, default=1)
+    live.add_argument("--opponents", help="player module for the other team (takers for keepaway)")
+    live.add_argument("--opponent-robots", type=int, default=1)
+    live.add_argument("--seed", type=int, default=0)
+    live.add_argument("--speed", type=float, default=1.0, help="x real time (default 1)")
+    live.add_argument("--port", type=int, default=0, help="command channel port (0: any free one)")
+    live.add_argument("--no-console", action="store_true", help="no live screen or keyboard")
     args = parser.parse_args(argv)
     console = Console()
+    if args.command == "session":
+        return _session(args, console)
     if args.command == "replay":
         return _replay(args, console)
     if args.command == "trace-report":
