@@ -63,7 +63,24 @@ def check_source(path: str) -> list[CheckError]:
     fatal = (messages.UndefinedName, messages.UndefinedExport, messages.UndefinedLocal)
     problems = [CheckError(path, m.lineno, m.message % m.message_args)
                 for m in found.messages if isinstance(m, fatal)]
+    for m in found.messages:
+        # Behind `from m import *` pyflakes cannot tell; the imported modules are loaded, so look.
+        if isinstance(m, messages.ImportStarUsage):
+            name, sources = m.message_args
+            if not any(_exports(source, name) for source in str(sources).split(", ")):
+                problems.append(CheckError(path, m.lineno, f"undefined name {name!r}"))
     return sorted(problems, key=lambda p: p.line)
+
+
+def _exports(module_name: str, name: str) -> bool:
+    """Does ``from module_name import *`` provide ``name`` (the module is assumed loaded)?"""
+    module = sys.modules.get(module_name.strip())
+    if module is None:
+        return True  # cannot know: do not block the reload
+    public = getattr(module, "__all__", None)
+    if public is not None:
+        return name in public
+    return not name.startswith("_") and hasattr(module, name)
 
 
 @dataclass

@@ -16,6 +16,7 @@ PLAYER = '''
 """Test walker, version {version}."""
 import helper
 from helper import SPEED
+from helper import *  # noqa: F403 (star imports must survive reloads too)
 from actionkit import Action
 
 VERSION = {version}
@@ -32,6 +33,7 @@ class Walker(Action):
         self.version = VERSION
         self.speed = SPEED
         self.tag = helper.tag()
+        self.star = STAR_NAME  # noqa: F405
         self.seen = self.frame.percept.frame
         if BOOM:
             raise RuntimeError("boom in decide")
@@ -45,6 +47,7 @@ def make_root(info):
 
 HELPER = '''
 SPEED = {speed}
+STAR_NAME = "star-{speed}"
 
 
 def tag():
@@ -106,6 +109,7 @@ def test_an_imported_module_reloads_with_the_player(live):
     write(tmp / "helper.py", HELPER.format(speed=0.2))
     wait_for(lambda: ask(port, session.token, "root.tag") == "helper-0.2", timeout=1.0)
     assert ask(port, session.token, "root.speed") == 0.2  # `from helper import SPEED` too
+    assert ask(port, session.token, "root.star") == "star-0.2"  # and `from helper import *`
 
 
 def test_syntax_errors_and_undefined_names_keep_the_old_code(live):
@@ -212,3 +216,30 @@ def test_a_thousand_bad_messages_leave_the_session_running(live):
     assert session.running
     frame = send(port, {"cmd": "status"})["frame"]
     wait_for(lambda: send(port, {"cmd": "status"})["frame"] > frame)
+
+
+def test_the_session_command_line_serves_the_channel_and_quits(tmp_path):
+    import subprocess
+
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    proc = subprocess.Popen([sys.executable, "-m", "sim.cli", "session", "players/ball_chaser.py",
+                             "--no-console", "--speed", "2", "--port", str(port)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.time() + 20
+        while True:
+            try:
+                status = send(port, {"cmd": "status"}, timeout=2)
+                break
+            except OSError:
+                if time.time() > deadline:
+                    raise
+                time.sleep(0.1)
+        assert status["ok"] and status["robots"][0]["path"].startswith("BallChaser")
+        assert send(port, {"cmd": "quit"})["ok"]
+        out, _ = proc.communicate(timeout=20)
+    finally:
+        proc.kill()
+    assert proc.returncode == 0 and "token for eval/exec" in out and "Ball chaser" in out
