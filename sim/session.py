@@ -362,6 +362,7 @@ class Session:
             "held": self.held,
             "ball": [round(x, 3), round(y, 3)],
             "robots": [{"number": n, "name": r.name, "path": r.brain.active_path(),
+                        "role": str(getattr(r.brain.root, "role", "") or ""),
                         "level": r.level, "faults": r.guard.faults} for n, r in self.safe.items()],
             "reloads": self.reloads,
             "last_reload": str(self.last_reload) if self.last_reload else None,

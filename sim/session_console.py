@@ -45,10 +45,11 @@ def _view(session: Any, notes: list[str]) -> Group:
     status = session.status()
     table = Table(title=f"frame {status['frame']}  {status['frame_rate']:.0f} fps"
                         + ("  [held]" if status["held"] else ""), expand=True)
-    for column in ("robot", "level", "faults", "active path"):
+    for column in ("robot", "role", "level", "faults", "active path"):
         table.add_column(column)
     for r in status["robots"]:
-        table.add_row(f"{r['number']} {r['name']}", r["level"] or "-", str(r["faults"]), r["path"])
+        table.add_row(f"{r['number']} {r['name']}", r["role"] or "-", r["level"] or "-",
+                      str(r["faults"]), r["path"])
     lines = [f"ball {status['ball']}", f"last reload: {status['last_reload'] or '-'}"]
     lines += status["faults"][-3:]
     lines += notes[-4:]
