@@ -309,6 +309,11 @@ class Keeper(Action):
         self.supporter = Supporter(self)
         self._near_loose = 0
 
+    @property
+    def role(self) -> str:
+        """"attacker" while this robot holds the token, else "supporter"."""
+        return "attacker" if self.token.attacker else "supporter"
+
     def side(self) -> int:
         """Which of the two supporting spots this robot takes (spreads two supporters)."""
         return self.number % 2
