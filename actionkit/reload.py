@@ -31,8 +31,9 @@ from types import ModuleType
 from typing import Any, Optional
 
 from .action import Action
+from .report import reachable_actions
 
-__all__ = ["CheckError", "ModuleWatcher", "ReloadResult", "check_source", "live_actions", "migrate"]
+__all__ = ["CheckError", "ModuleWatcher", "ReloadResult", "check_source", "migrate"]
 
 
 @dataclass
@@ -241,32 +242,10 @@ def _mtime(path: str) -> tuple[int, int]:
     return st.st_mtime_ns, st.st_size
 
 
-def live_actions(roots: Iterable[Action]) -> list[Action]:
-    """Every Action reachable from ``roots`` (slots, outStates, attributes, containers)."""
-    seen: set[int] = set()
-    out: list[Action] = []
-    stack: list[Any] = list(roots)
-    while stack:
-        obj = stack.pop()
-        if isinstance(obj, Action):
-            if id(obj) in seen:
-                continue
-            seen.add(id(obj))
-            out.append(obj)
-            stack.extend(obj.slots.values())
-            stack.append(obj.outState)
-            stack.extend(vars(obj).values())
-        elif isinstance(obj, (list, tuple, set)):
-            stack.extend(obj)
-        elif isinstance(obj, dict):
-            stack.extend(obj.values())
-    return out
-
-
 def migrate(roots: Iterable[Action], modules: set[str]) -> int:
     """Move instances of classes from ``modules`` onto the reloaded classes; return how many."""
     moved = 0
-    for obj in live_actions(roots):
+    for obj in reachable_actions(roots):
         old = type(obj)
         if old.__module__ not in modules:
             continue

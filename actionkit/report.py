@@ -23,33 +23,41 @@ from typing import Any, Optional
 from .action import Action
 from .trace import TraceEvent
 
-__all__ = ["CHATTER_FRAMES", "Report", "Run", "anomaly_report", "defined_actions", "runs_from_events"]
+__all__ = [
+    "CHATTER_FRAMES", "Report", "Run", "anomaly_report", "defined_actions", "reachable_actions",
+    "runs_from_events",
+]
 
 CHATTER_FRAMES = 5  # a run this short that gives way to its predecessor's rival is a chatter
 
 
-def defined_actions(root: Action) -> list[str]:
-    """Names of every action reachable from ``root``, root first, each name once."""
+def reachable_actions(roots: Iterable[Action]) -> list[Action]:
+    """Every Action reachable from ``roots`` through slots, outStates and attributes (also
+    inside lists, tuples, sets and dicts), depth first, each once."""
     seen: set[int] = set()
-    names: list[str] = []
-    stack: list[Any] = [root]
+    out: list[Action] = []
+    stack: list[Any] = list(reversed(list(roots)))
     while stack:
         obj = stack.pop()
         if isinstance(obj, Action):
             if id(obj) in seen:
                 continue
             seen.add(id(obj))
-            if obj.name not in names:
-                names.append(obj.name)
+            out.append(obj)
             children: list[Any] = list(obj.slots.values())
             children.append(obj.outState)
             children.extend(vars(obj).values())
             stack.extend(reversed(children))
-        elif isinstance(obj, (list, tuple)):
-            stack.extend(reversed(obj))
+        elif isinstance(obj, (list, tuple, set)):
+            stack.extend(reversed(list(obj)))
         elif isinstance(obj, dict):
             stack.extend(reversed(list(obj.values())))
-    return names
+    return out
+
+
+def defined_actions(root: Action) -> list[str]:
+    """Names of every action reachable from ``root``, root first, each name once."""
+    return list(dict.fromkeys(a.name for a in reachable_actions([root])))
 
 
 @dataclass(frozen=True)
