@@ -7,6 +7,7 @@ one, ``fallback`` (a field point) is the target.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Optional
 
 from actionkit import Pipeline
@@ -18,7 +19,9 @@ from .runtograb import RunToGrabBall
 __all__ = ["DribbleTowardTeammate", "teammate_target"]
 
 
-def teammate_target(fallback: Optional[tuple[float, float]] = None):  # type: ignore[no-untyped-def]
+def teammate_target(
+    fallback: Optional[tuple[float, float]] = None,
+) -> Callable[[Percept], Optional[tuple[float, float]]]:
     """A TurnKick target: the nearest known teammate's field position, else ``fallback``."""
 
     def target(percept: Percept) -> Optional[tuple[float, float]]:

@@ -22,12 +22,13 @@ from __future__ import annotations
 
 import math
 import random
+from collections.abc import Callable
 from typing import Optional
 
 from actionkit import Action, Decision
 
 from ..chase import FindBall
-from ..contract import Percept
+from ..contract import Percept, RobotSeen
 from ..grab import ball_under_chin
 from ..kick import PASSES, TurnKick
 from ..runtograb import HoverToBall, RunToGrabBall
@@ -57,8 +58,8 @@ def choose(policy: str, percept: Percept, rng: random.Random, held: float) -> Op
     if near > HOLD_IF_CLEAR and held < PASS_BEFORE:
         return None
 
-    def score(t: object) -> float:
-        mx, my = t.x, t.y  # type: ignore[attr-defined]
+    def score(t: RobotSeen) -> float:
+        mx, my = t.x, t.y
         guard = min((math.hypot(mx - o.x, my - o.y) for o in takers), default=2.0)
         angle = min((lane_angle(me, (mx, my), (o.x, o.y)) for o in takers), default=math.pi)
         return guard + angle
@@ -152,7 +153,8 @@ class BenchmarkKeeper(Action):
         return None
 
 
-def _teammate(number: int):  # type: ignore[no-untyped-def]
+def _teammate(number: int) -> Callable[[Percept], Optional[tuple[float, float]]]:
+    """A TurnKick target: where the world model has teammate ``number``."""
     def target(percept: Percept) -> Optional[tuple[float, float]]:
         for t in percept.teammates:
             if t.number == number:
