@@ -10,6 +10,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from skills.kick import GOOD_STEPS as _SEED_GOOD_STEPS
+
 # ----- timing ----------------------------------------------------------------------------
 FRAME_RATE = 30.0  # Hz, behaviour frames = camera frames (seed 3.3.2)
 SUBSTEPS = 10  # physics substeps per frame (300 Hz): a 3 m/s ball moves 1 cm per substep
@@ -79,17 +81,9 @@ KICKS = {
 }
 KICK_REACH = (0.12, 0.33)  # m ahead of the body centre where a paw meets the ball
 KICK_HALF_WIDTH = 0.12  # m
-# Good walk steps (of 80 per cycle) for kicking out of a turn (seed 4.3.1.8's table).
-GOOD_STEPS = {
-    ("upenn_right", "cw"): (0, 41, 79),
-    ("upenn_left", "cw"): (19, 66),
-    ("upenn_right", "ccw"): (18, 60),
-    ("upenn_left", "ccw"): (43, 80),
-    ("forward_kick", "cw"): (0, 40),
-    ("forward_kick", "ccw"): (0, 40),
-    ("tap", "cw"): (0, 40),
-    ("tap", "ccw"): (0, 40),
-}
+# The field's kick model is truest at the seed's good walk steps (4.3.1.8), the same table
+# TurnKick fires by: one table, defined with the skill.
+GOOD_STEPS = _SEED_GOOD_STEPS
 KICK_STEP_WIDTH = 8.0  # steps: strength falls off as exp(-(off/width)^2) from a good step
 KICK_MIN_STRENGTH = 0.35
 KICK_DIRECTION_SD = 0.05  # rad at a good step; grows with (1 - strength)
