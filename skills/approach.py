@@ -25,7 +25,6 @@ __all__ = [
     "BALL_LOST_CONFIDENCE",
     "ApproachingBall",
     "head_distance",
-    "head_offset",
     "turn_to",
 ]
 
@@ -39,11 +38,6 @@ TURN_GAIN = 2.0  # 1/s, the seed's TA (2.3): turn = heading * TA
 def head_distance(ball: BallPercept, limits: RobotLimits) -> float:
     """Horizontal distance from the camera to the ball (the seed's "ball distance")."""
     return math.hypot(ball.x - limits.camera_forward, ball.y)
-
-
-def head_offset(ball: BallPercept) -> float:
-    """The ball's sideways offset, the seed's "local x" of Figure 25 (m, left positive)."""
-    return ball.y
 
 
 def turn_to(heading: float, limits: RobotLimits, gain: float = TURN_GAIN) -> float:

@@ -20,7 +20,7 @@ from . import params as P
 from .body import SimRobot
 
 __all__ = [
-    "FieldGeometry", "camera_blur", "goal_fill", "infrared", "infrared_at", "see_ball", "see_robots",
+    "FieldGeometry", "goal_fill", "infrared_at", "see_ball", "see_robots",
 ]
 
 # Bearings are wrapped to [-pi, pi) inline, as (angle + _PI) % _TWO_PI - _PI, and the
@@ -52,12 +52,6 @@ _GOAL_RAYS = tuple((i / (P.GOAL_RAYS - 1) - 0.5) * P.HFOV for i in range(P.GOAL_
 # NamedTuples built in the frame loop: tuple.__new__(Cls, fields) makes the same tuple as
 # Cls(*fields) without the Python-level __new__ that namedtuple generates (all fields given).
 _new = tuple.__new__
-
-
-def camera_blur(robot: SimRobot) -> float:
-    """Rad/s of camera rotation beyond the blur onset (0 when steady)."""
-    rate = abs(robot.w + robot.pan_rate)
-    return rate - _BLUR_ONSET if rate > _BLUR_ONSET else 0.0
 
 
 def see_ball(robot: SimRobot, bx: float, by: float, rng: Noise) -> Optional[BallSighting]:
@@ -141,19 +135,11 @@ class FieldGeometry(NamedTuple):
         return cls(spec.length / 2, spec.width / 2, spec.goal_width / 2, spec.goal_depth, spec.walls)
 
 
-def infrared(robot: SimRobot, others: Sequence[SimRobot], ball: tuple[float, float],
-             spec: P.FieldSpec, rng: Noise) -> float:
-    """Distance along the head's pointing direction to a wall, a robot, the ball or the carpet.
-
-    Robots count as circles of ``ROBOT_IR_RADIUS``; the ray meets the field's walls (or,
-    through a goal mouth, the goal's back).
-    """
-    return infrared_at(robot, others, ball[0], ball[1], FieldGeometry.of(spec), rng)
-
-
 def infrared_at(robot: SimRobot, others: Sequence[SimRobot], bx: float, by: float,
                 field: FieldGeometry, rng: Noise) -> float:
-    """:func:`infrared` with the ball at (bx, by) on a field's precomputed geometry."""
+    """Distance along the head's pointing direction to a wall, a robot, the ball (at bx, by)
+    or the carpet. Robots count as circles of ``ROBOT_IR_RADIUS``; through a goal mouth the
+    ray meets the goal's back."""
     ox, oy = robot.cam_x, robot.cam_y
     a = robot.a + robot.pan
     dx, dy = _cos(a), _sin(a)

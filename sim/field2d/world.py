@@ -153,9 +153,6 @@ class Field2D:
             r.reset(self._start[r.number])
         self.place_ball(*self.ball_start)
 
-    def set_start(self, number: int, pose: tuple[float, float, float]) -> None:
-        self._start[number] = pose
-
     # ----- the frame ---------------------------------------------------------------------
     @property
     def ball_state(self) -> tuple[float, float, float, float]:
