@@ -8,6 +8,12 @@ confidence, aged by the radio delay, beats ours by ``SHARED_BALL_MARGIN``.
 
 Teammates come from their shared reports (pose, aged); opponents from camera sightings,
 kept as tracks whose confidence decays.
+
+A robot carried elsewhere (its localised pose jumps more than ``KIDNAP_DISTANCE`` in one
+frame beyond what odometry says: a referee's reset or a penalty) forgets the ball,
+teammates and opponents, and ignores reports sent before the jump: what it remembered
+is in the wrong place for a ball estimate kept in its own frame, and the others were
+most likely moved too.
 """
 
 from __future__ import annotations
@@ -45,6 +51,7 @@ SHARED_OPPONENT_GATE = 0.7  # m: a teammate's estimate of a robot comes with its
 WM_KEY = "wm"  # radio payload key of world-model reports
 SHARED_OPPONENTS = 2  # opponents a report carries
 SHARED_OPPONENT_TRUST = 0.8  # a teammate's opponent counts a little less than our own sighting
+KIDNAP_DISTANCE = 0.5  # m: a self-pose jump this far beyond odometry in one frame means "carried"
 _TRACK_DROP = 0.05  # an opponent track this unsure is forgotten
 
 _INF = math.inf
@@ -122,6 +129,7 @@ class WorldModel:
         self._mates_sorted: Optional[list[tuple[int, tuple[float, float, float, float]]]] = None
         self._opponents: list[_Track] = []
         self._pose = Pose(0.0, 0.0, 0.0)
+        self._forgot = -1  # frame of the last kidnap: reports sent before it are stale
 
     # ----- reports for teammates ------------------------------------------------------
     def report(self, frame: int) -> dict[str, list[float]]:
@@ -147,14 +155,22 @@ class WorldModel:
     def update(self, s: Sensors, frame_time: float) -> Percept:
         """Fold one frame of sensors in; ``frame_time`` is the behaviour period (s)."""
         now = s.time
-        if self._time is None:
+        last = self._time
+        first = last is None
+        if last is None:
             dt = frame_time
         else:
-            dt = now - self._time
+            dt = now - last
             if 0.0 > dt:  # max(dt, 0.0)
                 dt = 0.0
         self._time = now
-        self._pose = pose = s.pose
+        previous, self._pose = self._pose, s.pose
+        pose = s.pose
+        if not first and abs(pose.x - previous.x) + abs(pose.y - previous.y) > KIDNAP_DISTANCE:
+            odometry = s.odometry
+            if math.hypot(pose.x - previous.x, pose.y - previous.y) > KIDNAP_DISTANCE + math.hypot(
+                    odometry[0], odometry[1]):
+                self.forget(s.frame)
         ball_keep, velocity_keep, track_keep = _DECAYS.get(dt) or _decays(dt)
         if self._var != _INF:
             self._move_ball(s.odometry, dt, velocity_keep)
@@ -176,6 +192,17 @@ class WorldModel:
             s.head_pan, s.head_tilt, s.mouth, s.chin, s.infrared,
             s.leg_load, s.step_phase, s.fallen, user_radio, s.special, s.goal_fill,
         ))
+
+    def forget(self, frame: int) -> None:
+        """Drop the ball, teammates and opponents; reports sent before ``frame`` are ignored."""
+        self._var = _INF
+        self._conf = 0.0
+        self._bx = self._by = self._vx = self._vy = 0.0
+        self._seen = False
+        self._teammates = {}
+        self._mates_sorted = None
+        self._opponents = []
+        self._forgot = frame
 
     def _move_ball(self, odometry: tuple[float, float, float], dt: float, keep: float) -> None:
         """Carry the ball estimate through the robot's motion and its own roll (``keep``: decay)."""
@@ -228,6 +255,8 @@ class WorldModel:
             x, y, _th, bx, by, conf, sent = values[:7]
         except (TypeError, ValueError):
             return  # a malformed report is ignored, never fatal
+        if sent < self._forgot:
+            return  # sent before this robot was carried: about a world that has changed
         age = max(s.frame - sent, 0.0) * frame_time
         opp_keep = SHARED_OPPONENT_TRUST * math.exp(-age / OBSTACLE_CONFIDENCE_TAU)
         for k in range(7, len(values) - 2, 3):

@@ -97,3 +97,26 @@ def test_a_teammates_report_of_a_robot_we_see_does_not_add_a_second_one():
     for f in range(1, 8):
         p = wm.update(robots_sensors(f, [seen_at(1.5, 0.0)], radio=(report,) if f == 6 else ()), DT)
     assert len(p.opponents) == 1
+
+
+# ----- carried elsewhere: the referee's reset ----------------------------------------------------
+def test_a_robot_carried_elsewhere_forgets_ball_opponents_and_stale_reports():
+    wm = WorldModel(1)
+    mate = RadioMessage(2, {"wm": [1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 3, -1.0, 1.0, 0.9]}, 3)
+    for f in range(1, 6):
+        p = wm.update(Sensors(f, f * DT, BallSighting(1.0, 0.0, 0.02, 0.01), (seen_at(1.5, 0.5),),
+                              (0.0, 0.0, 0.0), Pose(0, 0, 0, 0.05, 0.05), 0.0, -0.2, 0.0, False, 0.9,
+                              0.0, 0.0, False, (mate,) if f == 4 else (), None), DT)
+    assert p.ball.confidence == 1.0 and len(p.opponents) == 2 and len(p.teammates) == 1
+    # Walking 1 cm a frame never counts as carried ...
+    for f in range(6, 60):
+        p = wm.update(sensors(f, odometry=(0.01, 0.0, 0.0), pose=Pose(0.01 * (f - 5), 0, 0, 0.05, 0.05)), DT)
+    assert len(p.opponents) == 2 and p.ball.confidence > 0.1
+    # ... but a 2 m jump in one frame does: everything remembered is dropped, and a report
+    # sent before the jump (arriving late, by the radio's delay) is ignored.
+    late = RadioMessage(2, {"wm": [1.0, 1.0, 0.0, 0.5, 0.5, 1.0, 58, -1.0, 1.0, 0.9]}, 58)
+    p = wm.update(sensors(60, pose=Pose(-1.0, -1.5, 0.0, 0.05, 0.05), radio=(late,)), DT)
+    assert p.ball.confidence == 0.0 and p.opponents == () and p.teammates == ()
+    fresh = RadioMessage(2, {"wm": [1.0, 1.0, 0.0, 0.5, 0.5, 1.0, 61, -1.0, 1.0, 0.9]}, 61)
+    p = wm.update(sensors(61, pose=Pose(-1.0, -1.5, 0.0, 0.05, 0.05), radio=(fresh,)), DT)
+    assert [t.number for t in p.teammates] == [2] and len(p.opponents) == 1
