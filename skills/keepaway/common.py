@@ -9,7 +9,7 @@ from actionkit import Action, Decision
 
 from ..approach import turn_to
 from ..chase import look_at_ball
-from ..contract import Command, Percept, RobotSeen
+from ..contract import Command, Percept, RobotLimits, RobotSeen
 from ..grab import ball_under_chin
 from ..holdturn import hold_ball
 from ..positioning import wrap_angle
@@ -98,12 +98,20 @@ def nearest_to_ball(percept: Percept, margin: float = 0.0) -> bool:
     return all(mine + margin <= math.hypot(bx - t.x, by - t.y) for t in known_teammates(percept))
 
 
+def top_speed(ux: float, uy: float, limits: RobotLimits) -> float:
+    """The fastest walk (m/s) along the unit robot-frame direction (ux, uy) within ``limits``."""
+    forward = limits.max_forward if ux >= 0.0 else limits.max_backward
+    along = forward / abs(ux) if abs(ux) > 1e-9 else math.inf
+    side = limits.max_left / abs(uy) if abs(uy) > 1e-9 else math.inf
+    return min(along, side)
+
+
 class GoTo(Action):
     """Walk to a field point (set ``target`` each frame), facing the ball, head on the ball.
 
-    With ``face_target_beyond`` set, a target farther than that is walked to nose first,
-    at full forward speed (sideways and backward steps are slower), and the ball faced
-    only on arrival.
+    With ``face_target_beyond`` set, a target farther than that is walked to nose first
+    (forward is the fastest way to walk) at the top speed toward it from the first frame
+    (sideways while still turning), and the ball faced only on arrival.
     """
 
     def __init__(self, name: Optional[str] = None, face_target_beyond: Optional[float] = None) -> None:
@@ -124,8 +132,10 @@ class GoTo(Action):
         face = math.atan2(percept.ball.field_y - pose.y, percept.ball.field_x - pose.x)
         turn = turn_to(wrap_angle(face - pose.theta), limits)
         if self.face_target_beyond is not None and distance > self.face_target_beyond:
-            bearing = math.atan2(ly, lx)
-            command.walk(limits.max_forward * max(0.0, math.cos(bearing)) ** 2, 0.0, turn_to(bearing, limits))
+            # Turn nose first, stepping toward the target all the while (the walk is omnidirectional).
+            ux, uy = lx / distance, ly / distance
+            speed = top_speed(ux, uy, limits)
+            command.walk(speed * ux, speed * uy, turn_to(math.atan2(ly, lx), limits))
             look_at_ball(command, percept)
             return None
         if distance < 0.08:

@@ -51,6 +51,8 @@ OPEN_CAP = 1.0  # m: a receiver more open than this is open enough
 AIM_TOLERANCE = 0.10  # rad: aimed (TurnKick's tolerance)
 AIM_GAIN = 4.0  # 1/s: turn rate per radian still to turn, so the last radian is quick ...
 AIM_MIN_TURN = 0.8  # rad/s: ... and never slower than this until aimed
+KEEP_TURNING = 2.6  # rad: a receiver this far round the other way is still turned to the way we
+# were turning (else noise near the back flips the turn back and forth)
 STEP_ON = 0.05  # m/s: aimed, keep stepping (the walk phase only advances while walking)
 KICK_TIMEOUT = 40  # frames after firing before a kick that did not send the ball has missed
 PASS_TIMEOUT = 90  # frames of turning without a shot
@@ -144,6 +146,7 @@ class WalkingPass(Action):
 
     def beginAction(self) -> None:
         self.fired_at = 0
+        self.turn_sign = 0.0
 
     def target(self, percept: Percept) -> Optional[Point]:
         for t in percept.teammates:
@@ -170,6 +173,8 @@ class WalkingPass(Action):
         bx = pose.x + HELD_BALL_AHEAD * math.cos(pose.theta)
         by = pose.y + HELD_BALL_AHEAD * math.sin(pose.theta)
         err = wrap_angle(math.atan2(target[1] - by, target[0] - bx) - pose.theta)
+        if self.turn_sign * err < 0.0 and abs(err) > KEEP_TURNING:
+            err += math.copysign(2 * math.pi, self.turn_sign)  # just past the back: go on the same way
         hold_ball(command)
         if abs(err) > AIM_TOLERANCE / 2:
             self.turn_sign = 1.0 if err > 0 else -1.0

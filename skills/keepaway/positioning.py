@@ -12,13 +12,14 @@ from __future__ import annotations
 import math
 from typing import Optional
 
-from .passing import lane_margin
+from .passing import TAKER_SPEED, lane_margin
 
 __all__ = [
     "DANGER_DISTANCE",
     "MARK_DISTANCE",
     "PASS_DISTANCE",
     "clamp_to_region",
+    "coming_takers",
     "open_position",
     "support_position",
 ]
@@ -97,7 +98,20 @@ TRIANGLE_BONUS = 0.1  # the seed's right-triangle corners win a tie
 CROWD = 1.0  # m: closer than this to the other supporter costs
 WALK_COST = 0.35  # per metre to walk there
 TURN_COST = 0.15  # per radian the holder must turn to pass here
+LOOKAHEAD = 1.0  # s: lanes are judged against the takers as they will be by then ...
+CLOSEST = 0.35  # ... walking at the ball, but no nearer it than this (the holder's body is in the way)
 KEEP_BONUS = 0.15  # the spot chosen last frame wins unless another beats it by this (hysteresis)
+
+
+def coming_takers(ball: Point, takers: list[Point], seconds: float = LOOKAHEAD) -> list[Point]:
+    """The takers as they will be ``seconds`` from now, walking straight at the ball
+    (the hand-coded takers do), but no nearer it than ``CLOSEST``."""
+    out = []
+    for tx, ty in takers:
+        d = math.hypot(tx - ball[0], ty - ball[1])
+        step = max(0.0, min(TAKER_SPEED * seconds, d - CLOSEST))
+        out.append((tx + step * (ball[0] - tx) / d, ty + step * (ball[1] - ty) / d) if d > 1e-6 else (tx, ty))
+    return out
 
 
 def open_position(ball: Point, takers: list[Point], me: Point, mates: list[Point], region: float,
@@ -106,7 +120,9 @@ def open_position(ball: Point, takers: list[Point], me: Point, mates: list[Point
 
     Right-triangle positioning (4.4.2) checked against every taker: points on rings
     around the ball, the two triangle corners among them, scored by the pass lane's
-    margin against all takers (:func:`skills.keepaway.passing.lane_margin`), distance from
+    margin (:func:`skills.keepaway.passing.lane_margin`) against all takers as they will
+    be when the holder passes (:func:`coming_takers`: by the traces, lanes judged against
+    where the takers are now were shut by the time the pass came), distance from
     the takers, the walk there, and crowding the other supporters; the last choice is
     kept unless beaten by ``KEEP_BONUS``. ``facing``: a point the ball holder faces (it
     received the ball from there); spots it must turn far to pass to cost ``TURN_COST``
@@ -114,6 +130,7 @@ def open_position(ball: Point, takers: list[Point], me: Point, mates: list[Point
     """
     h = region / 2 - OPEN_INSET
     candidates: list[tuple[Point, float]] = []
+    coming = coming_takers(ball, takers)
     if takers:
         nearest = min(takers, key=lambda t: math.hypot(t[0] - ball[0], t[1] - ball[1]))
         for corner in (_triangle(ball, nearest, me, s, region) for s in (side, 1 - side)):
@@ -128,7 +145,7 @@ def open_position(ball: Point, takers: list[Point], me: Point, mates: list[Point
     def score(p: Point, bonus: float) -> float:
         if abs(p[0]) > h or abs(p[1]) > h:
             return -math.inf
-        lane = min(lane_margin(ball, p, takers), LANE_CAP)
+        lane = min(lane_margin(ball, p, coming), LANE_CAP)
         guard = min((math.hypot(p[0] - t[0], p[1] - t[1]) for t in takers), default=1.5)
         crowd = sum(max(0.0, CROWD - math.hypot(p[0] - m[0], p[1] - m[1])) for m in mates)
         walk = math.hypot(p[0] - me[0], p[1] - me[1])

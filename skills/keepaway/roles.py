@@ -36,7 +36,7 @@ distance, and ``AFTER_PASS``, so a passer does not ask for its own pass back.
 from __future__ import annotations
 
 import math
-from typing import Any, Optional
+from typing import Any, NamedTuple, Optional
 
 from actionkit import Action, Decision, Ladder
 
@@ -58,7 +58,7 @@ from .common import (
     taker_estimates,
 )
 from .passing import CARRY_SPEED, KeepAwayCarry, WalkingPass, away_heading, lane_margin, pass_score
-from .positioning import MARK_DISTANCE, PASS_DISTANCE, open_position, support_position
+from .positioning import PASS_DISTANCE, open_position, support_position
 from .receive import ROLLING, TrapBall, ball_velocity, reach_frames
 from .token import TokenAgent, token_messages
 
@@ -70,6 +70,8 @@ PASS_AFTER = 1.6  # s holding with the takers far: start passing (the referee ta
 HOLD_SAFE = 2.7  # s: a pass must be away by then (the referee takes the ball at 3 s) ...
 PASS_TURN_RATE = 1.8  # rad/s: ... so it starts, through the best lane open or not, when the turn
 AIM_SLACK = 0.35  # s: ... at this rate plus the wait for a good step would take the rest
+LIMIT_SLACK = 0.3  # s between HOLD_SAFE and the referee's 3 s
+AIMED = 0.3  # rad: a receiver this near the holder's heading is passed to without turning
 STICK_LATE = 0.6  # s before HOLD_SAFE from which a started pass keeps its receiver, lane or not
 DROP_FRAMES = 20  # frames a receiver whose started pass was given up is not chosen again
 CARRY_SWAY = math.radians(60)  # carrying away may bend this far toward the best receiver
@@ -88,6 +90,9 @@ AFTER_PASS = 45  # frames after its own pass in which a passer does not ask for 
 KEEP_TOKEN = 20  # frames a new attacker keeps the token before it may give it away (world
 # models lag the kick: for a moment the passer looks nearer its own pass)
 RUN_BEYOND = 0.6  # m: a supporter farther than this from its spot walks there nose first
+RESET_JUMP = 0.5  # m: this robot's pose jumping this far in a frame is the referee's episode reset
+RESET_HANDOVER = 30  # frames after a reset in which an attacker other than the first keeper
+# hands the token to it (it starts at the ball; tokens in flight at the reset land late)
 LOOK_OPPONENT_EVERY = 45  # frames: the supporter glances at the opponent this often ...
 LOOK_OPPONENT_FOR = 12  # ... for this many frames
 
@@ -101,24 +106,39 @@ def _held_ball(percept: Percept) -> tuple[float, float]:
     return pose.x + HELD_BALL_AHEAD * math.cos(pose.theta), pose.y + HELD_BALL_AHEAD * math.sin(pose.theta)
 
 
-def best_pass(percept: Percept, region: float, count: int,
-              exclude: frozenset[int] | set[int] = frozenset()) -> Optional[tuple[int, float, float]]:
-    """(teammate, score, lane margin) of the best pass from the held ball, or None.
+class PassOption(NamedTuple):
+    """One possible pass from the held ball (see :func:`pass_options`)."""
 
-    Scored by :func:`pass_score` against the ``count`` takers' estimates; teammates too
-    close, outside the region, or in ``exclude`` are left out.
+    receiver: int
+    score: float  # :func:`pass_score`, m
+    margin: float  # :func:`lane_margin` against the takers now, m
+    turn: float  # rad the holder must turn to aim
+
+
+def pass_options(percept: Percept, region: float, count: int,
+                 exclude: frozenset[int] | set[int] = frozenset()) -> list[PassOption]:
+    """Every pass the holder could make, against the ``count`` takers' estimates.
+
+    Teammates too close (``MIN_PASS``), outside the region, or in ``exclude`` are left out.
     """
     frm = _held_ball(percept)
     takers = _takers(percept, count)
-    best: Optional[tuple[int, float, float]] = None
+    theta = percept.pose.theta
+    options = []
     for t in known_teammates(percept):
         d = math.hypot(t.x - frm[0], t.y - frm[1])
         if d < MIN_PASS or max(abs(t.x), abs(t.y)) > region / 2 or t.number in exclude:
             continue
-        score = pass_score(frm, percept.pose.theta, (t.x, t.y), takers)
-        if best is None or score > best[1]:
-            best = (t.number, score, lane_margin(frm, (t.x, t.y), takers))
-    return best
+        turn = abs(wrap_angle(math.atan2(t.y - frm[1], t.x - frm[0]) - theta))
+        options.append(PassOption(t.number, pass_score(frm, theta, (t.x, t.y), takers),
+                                  lane_margin(frm, (t.x, t.y), takers), turn))
+    return options
+
+
+def best_pass(percept: Percept, region: float, count: int,
+              exclude: frozenset[int] | set[int] = frozenset()) -> Optional[PassOption]:
+    """The best-scored of :func:`pass_options`, or None."""
+    return max(pass_options(percept, region, count, exclude), key=lambda o: o.score, default=None)
 
 
 def _best_receiver(percept: Percept, region: float, count: int) -> Optional[int]:
@@ -281,31 +301,51 @@ class SmartPassing(Action):
                     self.given = True
                 return end if end is None or end.ok else None
         shut = {n for n, f in self.dropped.items() if now - f < DROP_FRAMES}
-        best = best_pass(percept, self.keeper.region, self.keeper.taker_count, exclude=shut)
+        options = pass_options(percept, self.keeper.region, self.keeper.taker_count, exclude=shut)
         me = (percept.pose.x, percept.pose.y)
         away = away_heading(me, takers, self.keeper.region)
-        if best is None:
-            self.carry.heading = away
-            self.subState = self.carry
+        choice = self._choose(options)
+        if choice is not None:
+            self.kick.receiver = choice.receiver
+            self.kick.forward = CARRY_SPEED if threatened else 0.0
+            self.subState = self.kick
         else:
-            target = next((t.x, t.y) for t in percept.teammates if t.number == best[0])
-            bearing = math.atan2(target[1] - me[1], target[0] - me[0])
-            turn = abs(wrap_angle(bearing - percept.pose.theta))
-            left = HOLD_SAFE - self.keeper.attacker.held / 30  # s before the referee takes the ball
-            forced = turn / PASS_TURN_RATE + AIM_SLACK >= left
-            if best[2] >= self.open_lane or forced:
-                self.kick.receiver = best[0]
-                self.kick.forward = CARRY_SPEED if threatened else 0.0
-                self.subState = self.kick
-            else:  # walk away, but as near the receiver's bearing as away allows: less to turn later
-                off = wrap_angle(bearing - away)
+            best = max(options, key=lambda o: o.score, default=None)
+            self.carry.heading = away
+            if best is not None:  # walk away, but as near the receiver's bearing as away allows
+                target = next((t.x, t.y) for t in percept.teammates if t.number == best.receiver)
+                off = wrap_angle(math.atan2(target[1] - me[1], target[0] - me[0]) - away)
                 self.carry.heading = away + max(-CARRY_SWAY, min(CARRY_SWAY, off))
-                self.subState = self.carry
+            self.subState = self.carry
         end = self.runSubState()
         if self.fired and not self.given:
             self.keeper.pass_to(self.kick.receiver)
             self.given = True
         return None if end is None or not end.ok else end
+
+
+    def _choose(self, options: list[PassOption]) -> Optional[PassOption]:
+        """The pass to start now, or None to keep the ball away a while longer.
+
+        The best-scored pass once its lane is open; else a receiver the holder already
+        faces (within ``AIMED``) whose lane is not clearly shut (turning elsewhere costs more
+        time than the takers need); else, once even the quickest pass needs all the time
+        left before ``HOLD_SAFE``, the most open of those that can still be made in time.
+        """
+        if not options:
+            return None
+        best = max(options, key=lambda o: o.score)
+        if best.margin >= self.open_lane:
+            return best
+        aimed = [o for o in options if o.turn < AIMED and o.margin >= LANE_PANIC]
+        if aimed:
+            return max(aimed, key=lambda o: o.margin)
+        left = HOLD_SAFE - self.keeper.attacker.held / 30  # s before the referee takes the ball
+        quickest = min(options, key=lambda o: o.turn)
+        if quickest.turn / PASS_TURN_RATE + AIM_SLACK < left:
+            return None  # there is still time to wait for a lane
+        fits = [o for o in options if o.turn / PASS_TURN_RATE + AIM_SLACK <= left + LIMIT_SLACK]
+        return max(fits, key=lambda o: o.margin) if fits else quickest
 
 
 class PanicBallState(SmartPassing):
@@ -382,14 +422,15 @@ class Supporter(Action):
         me = (percept.pose.x, percept.pose.y)
         side = self.keeper.side()
         takers = [(o.x, o.y) for o in estimates]
-        far = opponent is None or math.hypot(opponent.x - ball[0], opponent.y - ball[1]) > MARK_DISTANCE
-        if far or len(takers) < 2:
-            # One taker, or none near the ball: the seed's positioning as it stands.
+        if self.keeper.taker_count < 2 or not takers:
+            # One taker (2 v 1), or none known: the seed's positioning as it stands.
             self.spot = None
             self.position.target = support_position(ball, (opponent.x, opponent.y) if opponent else None,
                                                     self.keeper.region, me, side)
         else:
-            # Two takers about: right-triangle spots checked for a lane clear of both.
+            # Two takers (3 v 2): right-triangle spots checked for a lane clear of both as they
+            # come at the ball (marking a far taker, the seed's choice, kept lanes shut: 10 seeds
+            # x 300 s, 11.4 -> 11.9 s without it; judging lanes against the coming takers: 12.8 s).
             mates = [(t.x, t.y) for t in known_teammates(percept)
                      if math.hypot(t.x - ball[0], t.y - ball[1]) > 0.5]  # the other supporters
             self.spot = open_position(ball, takers, me, mates, self.keeper.region, self.spot, side,
@@ -426,6 +467,8 @@ class Keeper(Action):
         self.last_passer: Optional[tuple[float, float]] = None  # where the last pass heard of came from
         self._attacker_since = 0  # frame this robot last became attacker
         self._was_attacker = self.token.attacker
+        self._last_pose: Optional[tuple[float, float]] = None
+        self._reset_at = -RESET_HANDOVER  # frame of the last episode reset seen
 
     @property
     def role(self) -> str:
@@ -453,6 +496,15 @@ class Keeper(Action):
         for message in percept.radio:
             self._expect(message.payload)
         now = percept.frame
+        pose = percept.pose
+        if self._last_pose is not None and math.hypot(pose.x - self._last_pose[0],
+                                                      pose.y - self._last_pose[1]) > RESET_JUMP:
+            self._reset_at = now  # carried back to the start: a new episode
+        self._last_pose = (pose.x, pose.y)
+        first = self.keepers[0]
+        if (token.attacker and now - self._reset_at < RESET_HANDOVER and self.number != first
+                and not self.holding):
+            token.give(first)  # the first keeper starts at the ball
         if token.attacker and not self._was_attacker:
             self._attacker_since = now
         self._was_attacker = token.attacker

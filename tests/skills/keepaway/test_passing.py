@@ -5,8 +5,8 @@ import math
 from hypothesis import given
 from hypothesis import strategies as st
 
-from skills.keepaway.passing import EDGE_GUARD, away_heading, lane_margin, pass_score
-from skills.keepaway.positioning import OPEN_INSET, open_position
+from skills.keepaway.passing import EDGE_GUARD, TAKER_SPEED, away_heading, lane_margin, pass_score
+from skills.keepaway.positioning import CLOSEST, OPEN_INSET, coming_takers, open_position
 
 REGION = 3.0
 coord = st.floats(-1.4, 1.4)
@@ -50,10 +50,17 @@ def test_the_open_position_is_inside_the_region(bx, by, ax, ay, cx, cy, mx, my):
     assert max(abs(p[0]), abs(p[1])) <= REGION / 2 - OPEN_INSET + 1e-9
 
 
-def test_the_open_position_has_a_lane_clear_of_both_takers_when_one_exists():
-    ball, takers = (0.0, 0.0), [(0.6, 0.1), (0.1, 0.6)]
+def test_the_open_position_has_a_lane_clear_of_both_coming_takers_when_one_exists():
+    ball, takers = (0.0, 0.0), [(1.0, 0.1), (0.1, 1.0)]
     p = open_position(ball, takers, (0.5, 0.5), [], REGION)
+    assert lane_margin(ball, p, coming_takers(ball, takers)) > 0
     assert lane_margin(ball, p, takers) > 0
+
+
+def test_coming_takers_walk_at_the_ball_but_stop_short_of_it():
+    near, far = coming_takers((0.0, 0.0), [(0.4, 0.0), (0.0, -2.0)], seconds=1.0)
+    assert near == (CLOSEST, 0.0)
+    assert far[0] == 0.0 and abs(far[1] - (-2.0 + TAKER_SPEED)) < 1e-9
 
 
 def test_taker_estimates_merge_fading_tracks_and_keep_the_freshest():
