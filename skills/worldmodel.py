@@ -40,6 +40,7 @@ SHARED_BALL_TRUST = 0.9  # a shared ball counts a little less than our own sight
 BALL_PROCESS_NOISE = 0.05  # m^2/s: how fast the unseen ball's variance grows
 BALL_VELOCITY_GAIN = 0.08  # alpha-beta filter's beta: velocity follows position errors slowly
 BALL_VELOCITY_TAU = 0.8  # s: an unseen ball's estimated velocity dies away (it rolls to a stop)
+BALL_REINIT_GATE = 0.5  # m: a sighting this far (and 3 sigma) from the estimate restarts it
 BALL_MAX_SPEED = 3.0  # m/s: faster estimates are noise
 OBSTACLE_CONFIDENCE_TAU = 2.0  # s, for remembered robots
 OBSTACLE_GATE = 0.4  # m: a sighting this close to a fresh track updates it
@@ -221,12 +222,17 @@ class WorldModel:
         zx, zy = distance * math.cos(heading), distance * math.sin(heading)
         r = sd_distance ** 2 + (distance * sd_heading) ** 2 + 1e-6
         var = self._var
+        ex, ey = zx - self._bx, zy - self._by
+        jump = ex * ex + ey * ey
         if self._conf < 0.05 or var == _INF:
             self._bx, self._by, self._vx, self._vy, self._var = zx, zy, 0.0, 0.0, r
+        elif jump > BALL_REINIT_GATE ** 2 and jump > 9.0 * (var + r):
+            # A sighting far outside the estimate (the ball was moved while unseen): take its
+            # place as seen; fusing the jump into the velocity would fake a fast roll.
+            self._bx, self._by, self._var = zx, zy, r
         else:
             k = var / (var + r)
             bx, by = self._bx, self._by
-            ex, ey = zx - bx, zy - by
             self._bx, self._by = bx + k * ex, by + k * ey
             if dt > 0:
                 g = BALL_VELOCITY_GAIN * k / dt

@@ -89,8 +89,8 @@ def _triangle(ball: Point, opponent: Point, me: Point, side: int, region: float)
     return good[0]
 
 
-OPEN_RADII = (1.3, 1.6)  # m from the ball: the rings a supporter gets open on (a tap rolls ~1.6 m;
-# farther receivers make the takers walk farther per pass, by 10 seeds x 300 s)
+OPEN_RADII = (1.3, 1.6, 2.0)  # m from the ball: the rings a supporter gets open on (a tap rolls ~1.6 m;
+# farther receivers make the takers walk farther per pass: 12.2 -> 12.5 s with the 2 m ring, 20 seeds x 300 s)
 OPEN_STEP = math.radians(15)  # candidate spacing around the ball
 OPEN_INSET = 0.45  # m kept from the region's edge: a missed trap there must not leave the region
 LANE_CAP = 0.8  # m: a lane this clear is clear enough

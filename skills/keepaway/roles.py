@@ -58,18 +58,20 @@ from .common import (
     taker_estimates,
 )
 from .passing import CARRY_SPEED, KeepAwayCarry, WalkingPass, away_heading, lane_margin, pass_score
-from .positioning import PASS_DISTANCE, open_position, support_position
+from .positioning import PASS_DISTANCE, coming_takers, open_position, support_position
 from .receive import ROLLING, TrapBall, ball_velocity, reach_frames
 from .token import TokenAgent, token_messages
 
 __all__ = ["Attacker", "ExpectBallFromTeammate", "Keeper", "Supporter"]
 
-PANIC_BAND = (0.45, 0.60)  # m, opponent distance: Panic below 0.45, back above 0.60
+PANIC_BAND = (0.60, 0.75)  # m, opponent distance: Panic below 0.60, back above 0.75
 PASS_BAND = (0.95, 1.20)  # m: SmartPassing below 0.95, Normal above 1.20
 PASS_AFTER = 1.6  # s holding with the takers far: start passing (the referee takes the ball at 3 s)
 HOLD_SAFE = 2.7  # s: a pass must be away by then (the referee takes the ball at 3 s) ...
 PASS_TURN_RATE = 1.8  # rad/s: ... so it starts, through the best lane open or not, when the turn
 AIM_SLACK = 0.35  # s: ... at this rate plus the wait for a good step would take the rest
+LANE_GOOD = 0.2  # m of lane margin from which passes are caught ~90 % of the time (by traces) ...
+CLOSING_LOOKAHEAD = 1.0  # s: ... a holder in Normal passes once its best lane would fall below it by then
 LIMIT_SLACK = 0.3  # s between HOLD_SAFE and the referee's 3 s
 AIMED = 0.3  # rad: a receiver this near the holder's heading is passed to without turning
 STICK_LATE = 0.6  # s before HOLD_SAFE from which a started pass keeps its receiver, lane or not
@@ -193,7 +195,7 @@ class Attacker(Action):
             mates = known_teammates(percept)
             bx, by = ball_point(percept)
             h = self.keeper.region / 2
-            if self.held / 30 >= PASS_AFTER:
+            if self.held / 30 >= PASS_AFTER or self._closing(percept):
                 self.subState = self.smart
             elif h - max(abs(bx), abs(by)) < EDGE and self.edge.counter < 45:
                 self.subState = self.edge
@@ -201,6 +203,20 @@ class Attacker(Action):
                 self.subState = self.too_close
         self.runSubState()
         return None
+
+
+    def _closing(self, percept: Percept) -> bool:
+        """Is the best pass open now but about to shut (against the takers ``CLOSING_LOOKAHEAD``
+        s on, walking at the ball)? Then waiting longer in Normal would lose it."""
+        best = best_pass(percept, self.keeper.region, self.keeper.taker_count)
+        if best is None or best.margin < LANE_GOOD:
+            return False
+        frm = _held_ball(percept)
+        mate = next((t for t in percept.teammates if t.number == best.receiver), None)
+        if mate is None:
+            return False
+        coming = coming_takers(frm, _takers(percept, self.keeper.taker_count), CLOSING_LOOKAHEAD)
+        return lane_margin(frm, (mate.x, mate.y), coming) < LANE_GOOD
 
 
 class AimedHold(Action):
