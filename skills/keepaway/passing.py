@@ -53,6 +53,9 @@ AIM_GAIN = 4.0  # 1/s: turn rate per radian still to turn, so the last radian is
 AIM_MIN_TURN = 0.8  # rad/s: ... and never slower than this until aimed
 KEEP_TURNING = 2.6  # rad: a receiver this far round the other way is still turned to the way we
 # were turning (else noise near the back flips the turn back and forth)
+HURRY = 0.5  # s left: from here a pass fires within HURRIED_AIM of its line ...
+HURRIED_AIM = 0.25  # rad
+LAST_MOMENT = 0.15  # s left: ... and from here at any step (a weaker tap beats losing the ball)
 STEP_ON = 0.05  # m/s: aimed, keep stepping (the walk phase only advances while walking)
 KICK_TIMEOUT = 40  # frames after firing before a kick that did not send the ball has missed
 PASS_TIMEOUT = 90  # frames of turning without a shot
@@ -129,6 +132,9 @@ def away_heading(me: Point, takers: Sequence[Point], region: float) -> float:
 class WalkingPass(Action):
     """From a held ball: turn toward teammate ``receiver`` while walking ``forward`` m/s, then tap.
 
+    Set ``time_left`` (s before the ball is lost, e.g. to the hold limit): under ``HURRY`` the
+    aim may be off by ``HURRIED_AIM``, under ``LAST_MOMENT`` the tap fires at any step.
+
     ``fired`` once the kick is triggered; DONE when the ball is away, fails when the ball
     is lost before the kick, the kick missed, or no line-up came in time.
     """
@@ -137,6 +143,7 @@ class WalkingPass(Action):
         super().__init__(name)
         self.receiver = 0
         self.forward = 0.0
+        self.time_left = math.inf  # s the caller has before it loses the ball (the hold limit)
         self.fired_at = 0
         self.turn_sign = 1.0
 
@@ -178,7 +185,9 @@ class WalkingPass(Action):
         hold_ball(command)
         if abs(err) > AIM_TOLERANCE / 2:
             self.turn_sign = 1.0 if err > 0 else -1.0
-        if abs(err) < AIM_TOLERANCE and good_step("tap", self.turn_sign < 0, percept.step_phase):
+        tolerance = AIM_TOLERANCE if self.time_left > HURRY else HURRIED_AIM
+        on_step = self.time_left < LAST_MOMENT or good_step("tap", self.turn_sign < 0, percept.step_phase)
+        if abs(err) < tolerance and on_step:
             command.special_action("tap")
             self.fired_at = self.counter
             return None

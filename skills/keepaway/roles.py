@@ -67,6 +67,7 @@ __all__ = ["Attacker", "ExpectBallFromTeammate", "Keeper", "Supporter"]
 PANIC_BAND = (0.60, 0.75)  # m, opponent distance: Panic below 0.60, back above 0.75
 PASS_BAND = (0.95, 1.20)  # m: SmartPassing below 0.95, Normal above 1.20
 PASS_AFTER = 1.6  # s holding with the takers far: start passing (the referee takes the ball at 3 s)
+HOLD_LIMIT = 3.0  # s: the referee takes a ball held this long (issue 6)
 HOLD_SAFE = 2.7  # s: a pass must be away by then (the referee takes the ball at 3 s) ...
 PASS_TURN_RATE = 1.8  # rad/s: ... so it starts, through the best lane open or not, when the turn
 AIM_SLACK = 0.35  # s: ... at this rate plus the wait for a good step would take the rest
@@ -75,6 +76,7 @@ CLOSING_LOOKAHEAD = 1.0  # s: ... a holder in Normal passes once its best lane w
 LIMIT_SLACK = 0.3  # s between HOLD_SAFE and the referee's 3 s
 AIMED = 0.3  # rad: a receiver this near the holder's heading is passed to without turning
 STICK_LATE = 0.6  # s before HOLD_SAFE from which a started pass keeps its receiver, lane or not
+SHUT_FRAMES = 5  # frames a started pass's lane must read shut before the pass is given up
 DROP_FRAMES = 20  # frames a receiver whose started pass was given up is not chosen again
 CARRY_SWAY = math.radians(60)  # carrying away may bend this far toward the best receiver
 LANE_CLOSED = -0.1  # m of lane margin under which a started pass is given up ...
@@ -176,12 +178,12 @@ class Attacker(Action):
     def decideNextAction(self) -> Decision:
         percept: Percept = self.frame.percept
         holding = self.keeper.holding
+        self.held = self.held + 1 if holding else 0  # counted on every frame, passing or not
         passing = self.subState if self.subState in (self.smart, self.panic) else None
         if passing is not None and passing.inRun and (passing.fired or holding and passing.committed):
             end = self.runSubState()  # a pass in progress runs to its end
             if end is None:
                 return None
-        self.held = self.held + 1 if holding else 0
         if not holding:
             if percept.ball.confidence >= TRAP_CONFIDENCE:
                 self.subState = self.trap  # meet the ball, rolling or not, and take it on arrival
@@ -275,6 +277,7 @@ class SmartPassing(Action):
         self.kick = WalkingPass("Pass")
         self.carry = KeepAwayCarry()
         self.given = False
+        self.shut_for = 0  # frames the started pass's lane has been shut
         self.dropped: dict[int, int] = {}  # receiver -> frame its started pass was given up
 
     @property
@@ -306,11 +309,14 @@ class SmartPassing(Action):
         late = self.keeper.attacker.held / 30 >= HOLD_SAFE - STICK_LATE
         if self.committed:
             target = self.kick.target(percept)
-            open_ = target is not None and lane_margin(_held_ball(percept), target, takers) >= LANE_CLOSED
+            shut_now = target is None or lane_margin(_held_ball(percept), target, takers) < LANE_CLOSED
+            self.shut_for = self.shut_for + 1 if shut_now else 0
+            open_ = self.shut_for < SHUT_FRAMES  # a lane must stay shut a moment: estimates flicker
             if not open_ and not late:
                 self.dropped[self.kick.receiver] = now  # its lane shut: not again for a while
             if target is not None and (open_ or late):  # late: no time to turn elsewhere
                 self.kick.forward = CARRY_SPEED if threatened else 0.0
+                self.kick.time_left = HOLD_LIMIT - self.keeper.attacker.held / 30
                 end = self.runSubState()
                 if self.fired and not self.given:
                     self.keeper.pass_to(self.kick.receiver)
@@ -322,8 +328,10 @@ class SmartPassing(Action):
         away = away_heading(me, takers, self.keeper.region)
         choice = self._choose(options)
         if choice is not None:
+            self.shut_for = 0
             self.kick.receiver = choice.receiver
             self.kick.forward = CARRY_SPEED if threatened else 0.0
+            self.kick.time_left = HOLD_LIMIT - self.keeper.attacker.held / 30
             self.subState = self.kick
         else:
             best = max(options, key=lambda o: o.score, default=None)
