@@ -12,25 +12,33 @@ near a threshold cannot make it chatter):
 
 - Panic (taker very close) and SmartPassing (taker coming, or the hold limit near): pass
   (``WalkingPass``: turn toward the receiver while walking on, tap at a good step) as
-  soon as the best receiver's lane is open against every taker (``lane_margin``, with
-  hysteresis), else KeepAway (``KeepAwayCarry``: walk the ball away from the takers,
-  bent toward the receiver, never out of the region); once the turn left would not fit
-  before the 3 s hold limit, through the best lane there is;
+  soon as the best receiver's lane is open against every taker (``lane_margin``), or at
+  once to a receiver the holder already faces whose lane is not clearly shut; else
+  KeepAway (``KeepAwayCarry``: walk the ball away from the takers, bent toward the
+  receiver, never out of the region); once even the quickest pass needs all the time
+  left before the 3 s hold limit, the most open pass that still fits (:meth:`SmartPassing._choose`).
+  A started pass is given up only when its lane reads shut ``SHUT_FRAMES`` running;
 - Normal (takers far): hold, turned toward the best receiver, unless the ball is at the
-  Edge (turn toward the middle) or a teammate is too close (TeammateTooClose: BlockingDog).
+  Edge (turn toward the middle) or a teammate is too close (TeammateTooClose: BlockingDog);
+  pass after ``PASS_AFTER``, or earlier once the best lane would shut within
+  ``CLOSING_LOOKAHEAD`` of the takers walking in.
 
 Passing announces ``{"xp": [receiver, x, y, heading]}`` and hands the token to the
 receiver the moment the tap fires; the passer is a supporter from then on.
 
 Supporter (4.2.2): stand where the seed's positioning says (right triangle, marking,
-hanging back, corners; with two takers about, right-triangle spots checked for a lane
-clear of both, ``open_position``), head alternating between ball and opponent, mouth
+hanging back, corners) against one taker; against two, right-triangle spots and rings
+around the ball checked for a lane clear of both takers as they will be in 1 s
+(``open_position``), head alternating between ball and opponent, mouth
 shut; on an "expect" message run to where the pass should land and, once the ball is
 seen, trap it (ExpectBallFromTeammate, 4.4.3: 1.0 m ahead of the passer, 2 s). A
 supporter that would reach a loose ball first (meeting it on its roll, ``reach_frames``)
 by ``REACH_MARGIN`` requests the token; the attacker gives it up if it does not hold the
 ball, has had it ``KEEP_TOKEN`` frames, and agrees by its own world model. Reach time, not
-distance, and ``AFTER_PASS``, so a passer does not ask for its own pass back.
+distance, and ``AFTER_PASS``, so a passer does not ask for its own pass back. After the
+referee's episode reset (this robot's pose jumps ``RESET_JUMP``, or a teammate whose pose
+jumped says ``{"rs": 1}``) an attacker other than the first keeper, which starts at the
+ball, hands it the token.
 """
 
 from __future__ import annotations
@@ -95,6 +103,7 @@ KEEP_TOKEN = 20  # frames a new attacker keeps the token before it may give it a
 # models lag the kick: for a moment the passer looks nearer its own pass)
 RUN_BEYOND = 0.6  # m: a supporter farther than this from its spot walks there nose first
 RESET_JUMP = 0.5  # m: this robot's pose jumping this far in a frame is the referee's episode reset
+RESET_SAY = 3  # frames a keeper that saw the reset says so ({"rs": 1}; a lost message is likely re-sent)
 RESET_HANDOVER = 30  # frames after a reset in which an attacker other than the first keeper
 # hands the token to it (it starts at the ball; tokens in flight at the reset land late)
 LOOK_OPPONENT_EVERY = 45  # frames: the supporter glances at the opponent this often ...
@@ -493,6 +502,7 @@ class Keeper(Action):
         self._was_attacker = self.token.attacker
         self._last_pose: Optional[tuple[float, float]] = None
         self._reset_at = -RESET_HANDOVER  # frame of the last episode reset seen
+        self._say_reset = 0  # frames left to announce it
 
     @property
     def role(self) -> str:
@@ -524,6 +534,10 @@ class Keeper(Action):
         if self._last_pose is not None and math.hypot(pose.x - self._last_pose[0],
                                                       pose.y - self._last_pose[1]) > RESET_JUMP:
             self._reset_at = now  # carried back to the start: a new episode
+            self._say_reset = RESET_SAY  # a teammate left standing near its start cannot tell
+        elif now - self._reset_at > RESET_HANDOVER and any(
+                isinstance(m.payload, dict) and "rs" in m.payload for m in percept.radio):
+            self._reset_at = now  # a teammate saw the reset
         self._last_pose = (pose.x, pose.y)
         first = self.keepers[0]
         if (token.attacker and now - self._reset_at < RESET_HANDOVER and self.number != first
@@ -549,6 +563,12 @@ class Keeper(Action):
             self._maybe_request(percept)
         self.runSubState()
         command: Command = self.frame.command
+        if self._say_reset > 0:
+            self._say_reset -= 1
+            try:
+                command.say({"rs": 1})
+            except ValueError:
+                pass  # radio full this frame: said again next frame
         for payload in token.tick():
             try:
                 command.say(payload)

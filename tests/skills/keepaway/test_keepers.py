@@ -1,5 +1,7 @@
 """Our keepers on the 3 v 2 field: passes reach a keeper, the holder does not sit on the ball."""
 
+import math
+
 from sim.runner import build_world, load_player, play
 
 
@@ -45,3 +47,39 @@ def test_most_passes_are_caught_by_a_keeper_and_few_holds_reach_the_limit():
     # 0-7 about 0.4 releases per pass since the world model stopped doubling the takers
     # (0.35 before; seeds 0-1 alone had shown 0.26). Bound it well short of "every hold".
     assert released <= passes / 2
+
+
+def test_after_each_episode_reset_the_first_keeper_is_attacker_within_a_second():
+    # The first keeper starts 0.45 m from the ball; whoever held the token when the
+    # episode ended hands it over (radio delay 0.2 s), so the ball is not left waiting.
+    keepers, takers = load_player("players.keepaway"), load_player("players.takers")
+    world = build_world(keepers, 0, takers, 0, seed=3, task="keepaway-3v2")
+    resets, late, since = 0, 0, None
+
+    def observe(w):
+        nonlocal resets, late, since
+        if any(e.startswith("episode end") for e in w.events):
+            resets, since = resets + 1, 0
+        elif since is not None:
+            since += 1
+            first = w.controllers[1].brain.root
+            if first.role == "attacker" or w.holder() is not None:
+                since = None
+            elif since > 30:
+                late, since = late + 1, None
+
+    world.observers.append(observe)
+    play(world, 120.0)
+    print(f"3v2 seed 3, 120 s: {resets} resets, first keeper attacker within 1 s after {resets - late}")
+    assert resets >= 4 and late == 0
+
+
+def test_top_speed_is_the_walk_limit_along_the_direction():
+    from skills.contract import RobotLimits
+    from skills.keepaway.common import top_speed
+    limits = RobotLimits()
+    assert top_speed(1.0, 0.0, limits) == limits.max_forward
+    assert top_speed(-1.0, 0.0, limits) == limits.max_backward
+    assert top_speed(0.0, -1.0, limits) == limits.max_left
+    s = top_speed(math.sqrt(0.5), math.sqrt(0.5), limits)  # diagonal: the sideways limit binds
+    assert abs(s * math.sqrt(0.5) - limits.max_left) < 1e-12 and s * math.sqrt(0.5) <= limits.max_forward
