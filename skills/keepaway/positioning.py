@@ -95,7 +95,8 @@ OPEN_STEP = math.radians(15)  # candidate spacing around the ball
 OPEN_INSET = 0.45  # m kept from the region's edge: a missed trap there must not leave the region
 LANE_CAP = 0.8  # m: a lane this clear is clear enough
 TRIANGLE_BONUS = 0.1  # the seed's right-triangle corners win a tie
-CROWD = 1.0  # m: closer than this to the other supporter costs
+CROWD = 2.0  # m: closer than this to the other supporter costs (per metre short): spread out, the
+# takers cannot shadow both lanes (1.0 -> 2.0 m: 12.6 -> 16.4 s, 3v2, 40 seeds x 300 s)
 WALK_COST = 0.35  # per metre to walk there
 TURN_COST = 0.15  # per radian the holder must turn to pass here
 LOOKAHEAD = 1.0  # s: lanes are judged against the takers as they will be by then ...
