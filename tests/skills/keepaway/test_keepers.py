@@ -43,10 +43,10 @@ def test_most_passes_are_caught_by_a_keeper_and_few_holds_reach_the_limit():
           f"({caught / passes:.0%}), {released} balls taken at the 3 s hold limit")
     assert passes >= 20
     assert caught / passes >= 0.7
-    # The 3 s hold limit is the keepers' biggest loss (issue 6 is open on it): over seeds
-    # 0-7 about 0.4 releases per pass since the world model stopped doubling the takers
-    # (0.35 before; seeds 0-1 alone had shown 0.26). Bound it well short of "every hold".
-    assert released <= passes / 2
+    # The 3 s hold limit was the keepers' biggest loss (0.4 releases per pass in session 2);
+    # since the hold counter runs on during passes and the supporters spread out, 2 in 947
+    # passes (10 seeds x 300 s). Bound it well above that.
+    assert released <= passes / 10
 
 
 def test_after_each_episode_reset_the_first_keeper_is_attacker_within_a_second():
