@@ -81,7 +81,7 @@ PASS_TURN_RATE = 1.8  # rad/s: ... so it starts, through the best lane open or n
 AIM_SLACK = 0.35  # s: ... at this rate plus the wait for a good step would take the rest
 LANE_GOOD = 0.2  # m of lane margin from which passes are caught ~90 % of the time (by traces) ...
 CLOSING_LOOKAHEAD = 1.0  # s: ... a holder in Normal passes once its best lane would fall below it by then
-LIMIT_SLACK = 0.3  # s between HOLD_SAFE and the referee's 3 s
+LIMIT_SLACK = HOLD_LIMIT - HOLD_SAFE  # s between HOLD_SAFE and the referee's limit
 AIMED = 0.3  # rad: a receiver this near the holder's heading is passed to without turning
 STICK_LATE = 0.6  # s before HOLD_SAFE from which a started pass keeps its receiver, lane or not
 SHUT_FRAMES = 5  # frames a started pass's lane must read shut before the pass is given up
@@ -214,7 +214,6 @@ class Attacker(Action):
                 self.subState = self.too_close
         self.runSubState()
         return None
-
 
     def _closing(self, percept: Percept) -> bool:
         """Is the best pass open now but about to shut (against the takers ``CLOSING_LOOKAHEAD``
@@ -355,7 +354,6 @@ class SmartPassing(Action):
             self.keeper.pass_to(self.kick.receiver)
             self.given = True
         return None if end is None or not end.ok else end
-
 
     def _choose(self, options: list[PassOption]) -> Optional[PassOption]:
         """The pass to start now, or None to keep the ball away a while longer.
@@ -535,9 +533,6 @@ class Keeper(Action):
                                                       pose.y - self._last_pose[1]) > RESET_JUMP:
             self._reset_at = now  # carried back to the start: a new episode
             self._say_reset = RESET_SAY  # a teammate left standing near its start cannot tell
-        elif now - self._reset_at > RESET_HANDOVER and any(
-                isinstance(m.payload, dict) and "rs" in m.payload for m in percept.radio):
-            self._reset_at = now  # a teammate saw the reset
         self._last_pose = (pose.x, pose.y)
         first = self.keepers[0]
         if (token.attacker and now - self._reset_at < RESET_HANDOVER and self.number != first
@@ -577,6 +572,9 @@ class Keeper(Action):
         return None
 
     def _expect(self, payload: Any) -> None:
+        now = self.frame.percept.frame
+        if isinstance(payload, dict) and "rs" in payload and now - self._reset_at > RESET_HANDOVER:
+            self._reset_at = now  # a teammate saw the episode reset
         if isinstance(payload, dict) and "xp" in payload:
             try:
                 to, x, y, heading = payload["xp"]
