@@ -29,6 +29,7 @@ __all__ = [
     "ForwardKick",
     "StepBackward",
     "TurnKick",
+    "after_kick",
     "good_step",
 ]
 
@@ -57,6 +58,19 @@ HELD_BALL_AHEAD = 0.2  # m: a held ball's centre ahead of the body centre
 
 
 StepTable = dict[tuple[str, str], tuple[int, ...]]
+
+
+def after_kick(action: Action, fired_at: int, missed: str) -> Decision:
+    """A frame of ``action`` after its kick fired at its counter ``fired_at``: head up a little;
+    DONE (its ``outState``) once the ball is ``KICKED_DISTANCE`` beyond the chest and the kick
+    is over, fails with ``missed`` after ``KICK_TIMEOUT`` frames, else None (wait)."""
+    percept: Percept = action.frame.percept
+    action.frame.command.head(0.0, -0.3)
+    if percept.ball.distance > KICKED_DISTANCE + 0.19 and percept.special is None:
+        return action.outState  # 20 cm beyond the chest: kicked away
+    if action.counter - fired_at > KICK_TIMEOUT:
+        return fail(missed)
+    return None
 
 
 def good_step(kick: str, turning_cw: bool, step_phase: float, window: float = STEP_WINDOW,
@@ -109,12 +123,7 @@ class TurnKick(Action):
         percept: Percept = self.frame.percept
         command: Command = self.frame.command
         if self.fired_at:
-            command.head(0.0, -0.3)
-            if percept.ball.distance > KICKED_DISTANCE + 0.19 and percept.special is None:
-                return self.outState  # 20 cm beyond the chest: kicked away
-            if self.counter - self.fired_at > KICK_TIMEOUT:
-                return fail("the kick missed the ball")
-            return None
+            return after_kick(self, self.fired_at, "the kick missed the ball")
         target = self._target(percept)
         if target is None:
             return fail("no target to kick to")

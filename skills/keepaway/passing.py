@@ -27,7 +27,7 @@ from actionkit import Action, Decision, fail
 from ..approach import turn_to
 from ..contract import Command, Percept
 from ..holdturn import hold_ball
-from ..kick import HELD_BALL_AHEAD, KICKED_DISTANCE, good_step
+from ..kick import HELD_BALL_AHEAD, after_kick, good_step
 from ..positioning import wrap_angle
 
 __all__ = [
@@ -57,7 +57,6 @@ HURRY = 0.5  # s left: from here a pass fires within HURRIED_AIM of its line ...
 HURRIED_AIM = 0.25  # rad
 LAST_MOMENT = 0.15  # s left: ... and from here at any step (a weaker tap beats losing the ball)
 STEP_ON = 0.05  # m/s: aimed, keep stepping (the walk phase only advances while walking)
-KICK_TIMEOUT = 40  # frames after firing before a kick that did not send the ball has missed
 PASS_TIMEOUT = 90  # frames of turning without a shot
 EDGE_KEEP = 0.55  # m from the region's edge where carrying turns back toward the middle
 CARRY_SPEED = 0.30  # m/s walking away with the ball
@@ -165,12 +164,7 @@ class WalkingPass(Action):
         percept: Percept = self.frame.percept
         command: Command = self.frame.command
         if self.fired:
-            command.head(0.0, -0.3)
-            if percept.ball.distance > KICKED_DISTANCE + 0.19 and percept.special is None:
-                return self.outState
-            if self.counter - self.fired_at > KICK_TIMEOUT:
-                return fail("the pass missed the ball")
-            return None
+            return after_kick(self, self.fired_at, "the pass missed the ball")
         target = self.target(percept)
         if target is None:
             return fail(f"receiver {self.receiver} unknown")
