@@ -3,6 +3,7 @@
 import math
 import random
 
+from skills.contract import FRAME_RATE
 from skills.runtograb import HoverToBall, RunToGrabBall, StuckCheck
 
 from ..rates import check_rate
@@ -63,7 +64,7 @@ def _hover(seed):
         world.step()
         lx, ly = body.to_local(world.bx, world.by)
         if math.hypot(lx, ly) < REACHED and abs(math.atan2(ly, lx)) < math.radians(20):
-            return (frame + 1) / 30
+            return (frame + 1) / FRAME_RATE
     return None
 
 

@@ -2,10 +2,11 @@
 
 import math
 
-from skills.contract import Pose, RadioMessage
+from skills.contract import FRAME_TIME, Pose, RadioMessage
+from skills.radio_keys import WORLD_MODEL
 from skills.worldmodel import BALL_CONFIDENCE_TAU, BallSighting, RobotSighting, Sensors, WorldModel
 
-DT = 1 / 30
+DT = FRAME_TIME
 
 
 def sensors(frame, ball=None, odometry=(0.0, 0.0, 0.0), pose=Pose(0, 0, 0, 0.05, 0.05), radio=()):
@@ -44,7 +45,7 @@ def test_a_more_confident_teammate_ball_replaces_a_lost_one():
     for f in range(2, 92):  # 3 s unseen
         p = wm.update(sensors(f), DT)
     assert p.ball.confidence < 0.2
-    report = RadioMessage(2, {"wm": [1.0, 1.0, 0.0, 2.0, 0.5, 1.0, 90]}, 90)
+    report = RadioMessage(2, {WORLD_MODEL: [1.0, 1.0, 0.0, 2.0, 0.5, 1.0, 90]}, 90)
     p = wm.update(sensors(92, radio=(report,)), DT)
     assert p.ball.confidence > 0.8 and not p.ball.seen
     assert abs(p.ball.field_x - 2.0) < 1e-6 and abs(p.ball.field_y - 0.5) < 1e-6
@@ -54,9 +55,9 @@ def test_a_more_confident_teammate_ball_replaces_a_lost_one():
 
 def test_a_weaker_teammate_ball_does_not_override_our_sighting_and_junk_is_ignored():
     wm = WorldModel(1)
-    junk = RadioMessage(3, {"wm": ["not", "numbers"]}, 1)
+    junk = RadioMessage(3, {WORLD_MODEL: ["not", "numbers"]}, 1)
     user = RadioMessage(2, {"token": 1}, 1)
-    weak = RadioMessage(2, {"wm": [0, 0, 0, 5.0, 5.0, 0.5, 1]}, 1)
+    weak = RadioMessage(2, {WORLD_MODEL: [0, 0, 0, 5.0, 5.0, 0.5, 1]}, 1)
     p = wm.update(sensors(2, BallSighting(1.0, 0.0, 0.02, 0.01), radio=(junk, user, weak)), DT)
     assert abs(p.ball.x - 1.0) < 1e-9 and p.radio == (user,)
 
@@ -93,7 +94,7 @@ def test_two_robots_close_together_seen_in_one_frame_are_two_tracks():
 def test_a_teammates_report_of_a_robot_we_see_does_not_add_a_second_one():
     wm = WorldModel(1)
     # The teammate's estimate is 0.5 m off ours (its own pose and sighting errors).
-    report = RadioMessage(2, {"wm": [1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 5, 1.5, 0.5, 0.9]}, 5)
+    report = RadioMessage(2, {WORLD_MODEL: [1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 5, 1.5, 0.5, 0.9]}, 5)
     for f in range(1, 8):
         p = wm.update(robots_sensors(f, [seen_at(1.5, 0.0)], radio=(report,) if f == 6 else ()), DT)
     assert len(p.opponents) == 1
@@ -102,7 +103,7 @@ def test_a_teammates_report_of_a_robot_we_see_does_not_add_a_second_one():
 # ----- carried elsewhere: the referee's reset ----------------------------------------------------
 def test_a_robot_carried_elsewhere_forgets_ball_opponents_and_stale_reports():
     wm = WorldModel(1)
-    mate = RadioMessage(2, {"wm": [1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 3, -1.0, 1.0, 0.9]}, 3)
+    mate = RadioMessage(2, {WORLD_MODEL: [1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 3, -1.0, 1.0, 0.9]}, 3)
     for f in range(1, 6):
         p = wm.update(Sensors(f, f * DT, BallSighting(1.0, 0.0, 0.02, 0.01), (seen_at(1.5, 0.5),),
                               (0.0, 0.0, 0.0), Pose(0, 0, 0, 0.05, 0.05), 0.0, -0.2, 0.0, False, 0.9,
@@ -114,9 +115,9 @@ def test_a_robot_carried_elsewhere_forgets_ball_opponents_and_stale_reports():
     assert len(p.opponents) == 2 and p.ball.confidence > 0.1
     # ... but a 2 m jump in one frame does: everything remembered is dropped, and a report
     # sent before the jump (arriving late, by the radio's delay) is ignored.
-    late = RadioMessage(2, {"wm": [1.0, 1.0, 0.0, 0.5, 0.5, 1.0, 58, -1.0, 1.0, 0.9]}, 58)
+    late = RadioMessage(2, {WORLD_MODEL: [1.0, 1.0, 0.0, 0.5, 0.5, 1.0, 58, -1.0, 1.0, 0.9]}, 58)
     p = wm.update(sensors(60, pose=Pose(-1.0, -1.5, 0.0, 0.05, 0.05), radio=(late,)), DT)
     assert p.ball.confidence == 0.0 and p.opponents == () and p.teammates == ()
-    fresh = RadioMessage(2, {"wm": [1.0, 1.0, 0.0, 0.5, 0.5, 1.0, 61, -1.0, 1.0, 0.9]}, 61)
+    fresh = RadioMessage(2, {WORLD_MODEL: [1.0, 1.0, 0.0, 0.5, 0.5, 1.0, 61, -1.0, 1.0, 0.9]}, 61)
     p = wm.update(sensors(61, pose=Pose(-1.0, -1.5, 0.0, 0.05, 0.05), radio=(fresh,)), DT)
     assert [t.number for t in p.teammates] == [2] and len(p.opponents) == 1

@@ -12,9 +12,10 @@ import random
 from hypothesis import given
 from hypothesis import strategies as st
 
+from skills.contract import FRAME_RATE
 from skills.keepaway.token import TokenAgent
 
-FPS = 30
+FPS = int(FRAME_RATE)  # frames a second
 FRAMES = 400
 MIN_HOLD = 10  # frames an attacker keeps the token before it may give it away again
 
