@@ -10,12 +10,13 @@ from __future__ import annotations
 from actionkit import Action, Band
 from skills.chase import ChaseBall, FindBall
 from skills.robot import RobotInfo
+from skills.skill import Skill
 
 CHASE_ABOVE = 0.5  # ball confidence at which the search becomes a chase
 SEARCH_BELOW = 0.15  # ball confidence at which the chase gives up
 
 
-class BallChaser(Action):
+class BallChaser(Skill):
     """Root: FindBall <-> ChaseBall with hysteresis on ball confidence."""
 
     def __init__(self) -> None:

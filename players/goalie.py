@@ -13,9 +13,9 @@ from typing import Optional
 
 from actionkit import Action, Band
 from skills.chase import ChaseBall, FindBall, look_at_ball
-from skills.contract import Percept
 from skills.positioning import GoToPose
 from skills.robot import RobotInfo
+from skills.skill import Skill
 
 ATTACK_UNDER = 0.30  # m, seed 3.3.5
 DEFEND_OVER = 0.70  # m, seed 3.3.5
@@ -25,7 +25,7 @@ KICK_HEADING = 0.2  # rad
 BALL_KNOWN = 0.3  # confidence above which the goalie trusts the ball estimate
 
 
-class DefendGoal(Action):
+class DefendGoal(Skill):
     """Stand on the goal line between ball and goal; watch the ball."""
 
     def __init__(self, info: RobotInfo) -> None:
@@ -37,7 +37,7 @@ class DefendGoal(Action):
         self.scan = FindBall(move_body=False, name="ScanForBall")
 
     def decideNextAction(self) -> Optional[Action]:
-        percept: Percept = self.frame.percept
+        percept = self.frame.percept
         ball = percept.ball
         known = ball.confidence > BALL_KNOWN
         y = max(-self.half_goal, min(self.half_goal, 0.6 * ball.field_y)) if known else 0.0
@@ -50,7 +50,7 @@ class DefendGoal(Action):
         return None
 
 
-class ClearBall(Action):
+class ClearBall(Skill):
     """Walk at the ball and kick it forward once it is at the paws."""
 
     def __init__(self) -> None:
@@ -67,7 +67,7 @@ class ClearBall(Action):
         return None
 
 
-class Goalie(Action):
+class Goalie(Skill):
     """Root: DefendGoal <-> ClearBall, the seed's 0.30 / 0.70 m hysteresis on ball distance."""
 
     def __init__(self, info: RobotInfo) -> None:

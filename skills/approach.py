@@ -16,10 +16,11 @@ from __future__ import annotations
 import math
 from typing import Optional
 
-from actionkit import Action, Decision, fail
+from actionkit import Decision, fail
 
 from .chase import look_at_ball
-from .contract import BallPercept, Command, RobotLimits
+from .contract import BallPercept, RobotLimits
+from .skill import Skill
 
 __all__ = [
     "BALL_LOST_CONFIDENCE",
@@ -45,7 +46,7 @@ def turn_to(heading: float, limits: RobotLimits, gain: float = TURN_GAIN) -> flo
     return max(-limits.max_turn, min(limits.max_turn, heading * gain))
 
 
-class ApproachingBall(Action):
+class ApproachingBall(Skill):
     """Slow down toward the ball; hand over when nearer than ``stop_distance``."""
 
     def __init__(
@@ -75,7 +76,7 @@ class ApproachingBall(Action):
 
     def decideNextAction(self) -> Decision:
         ball = self.frame.percept.ball
-        command: Command = self.frame.command
+        command = self.frame.command
         limits = command.limits
         if ball.confidence < BALL_LOST_CONFIDENCE:
             return fail("ball lost")

@@ -16,6 +16,7 @@ from typing import Optional
 from actionkit import Action
 
 from .contract import FRAME_RATE, Command, Percept
+from .skill import Skill
 
 __all__ = [
     "STOP_DISTANCE",
@@ -48,12 +49,12 @@ def look_at_ball(command: Command, percept: Percept) -> None:
     command.head(pan, tilt)
 
 
-class ChaseBall(Action):
+class ChaseBall(Skill):
     """Walk to the ball and stand in front of it, head on the ball."""
 
     def decideNextAction(self) -> Optional[Action]:
-        percept: Percept = self.frame.percept
-        command: Command = self.frame.command
+        percept = self.frame.percept
+        command = self.frame.command
         ball = percept.ball
         look_at_ball(command, percept)
         limits = command.limits
@@ -67,7 +68,7 @@ class ChaseBall(Action):
         return None
 
 
-class FindBall(Action):
+class FindBall(Skill):
     """Sweep the head for the ball; after ``TURN_AFTER`` frames also turn on the spot.
 
     With ``move_body=False`` only the head searches, and the legs are left to others.
@@ -83,7 +84,7 @@ class FindBall(Action):
         self.direction = 1.0 if ball.heading >= 0 else -1.0
 
     def decideNextAction(self) -> Optional[Action]:
-        command: Command = self.frame.command
+        command = self.frame.command
         t = self.counter / FRAME_RATE
         command.head(self.direction * SCAN_PAN * math.sin(2 * math.pi * t / SCAN_PERIOD), SCAN_TILT)
         if not self.move_body:

@@ -19,10 +19,11 @@ from __future__ import annotations
 
 from typing import Optional
 
-from actionkit import Action, Decision, FinishReason, fail
+from actionkit import Decision, FinishReason, fail
 
 from .approach import head_distance, turn_to
-from .contract import Command, Percept
+from .contract import Percept
+from .skill import Skill
 
 __all__ = [
     "CHECK_FRAME",
@@ -49,7 +50,7 @@ def ball_under_chin(percept: Percept, commanded_mouth: float = GRABBING_MOUTH_OP
     return percept.chin or commanded_mouth - percept.mouth > STUCK_THRESHOLD
 
 
-class GrabBall(Action):
+class GrabBall(Skill):
     """Head down, mouth open, check; success hands over, failure says why (``outcome``)."""
 
     def __init__(self, name: Optional[str] = None) -> None:
@@ -60,8 +61,8 @@ class GrabBall(Action):
         self.held = False
 
     def decideNextAction(self) -> Decision:
-        percept: Percept = self.frame.percept
-        command: Command = self.frame.command
+        percept = self.frame.percept
+        command = self.frame.command
         ball = percept.ball
         k = self.counter
         if k == 1 and head_distance(ball, command.limits) > GRAB_MAX_DISTANCE:

@@ -12,10 +12,11 @@ from __future__ import annotations
 import math
 from typing import Optional
 
-from actionkit import Action, Decision, fail
+from actionkit import Decision, fail
 
-from .contract import Command, Percept
+from .contract import Command
 from .grab import GRAB_TILT, GRABBING_MOUTH_OPEN, ball_under_chin
+from .skill import Skill
 
 __all__ = ["FRAMES_PER_360", "HOLD_TURN_SPEED", "HoldTurning", "hold_ball"]
 
@@ -30,7 +31,7 @@ def hold_ball(command: Command) -> None:
     command.mouth(GRABBING_MOUTH_OPEN)
 
 
-class HoldTurning(Action):
+class HoldTurning(Skill):
     """Turn by ``angle`` rad (counter-clockwise positive) holding the ball; then hand over."""
 
     def __init__(self, angle: float = math.pi, frames_per_360: float = FRAMES_PER_360,
@@ -46,8 +47,8 @@ class HoldTurning(Action):
         self._lost = 0
 
     def decideNextAction(self) -> Decision:
-        percept: Percept = self.frame.percept
-        command: Command = self.frame.command
+        percept = self.frame.percept
+        command = self.frame.command
         hold_ball(command)
         self._lost = 0 if ball_under_chin(percept) else self._lost + 1
         if self._lost > GRACE_FRAMES:

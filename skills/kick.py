@@ -18,10 +18,11 @@ from typing import Optional, Union
 from actionkit import Action, Decision, fail
 
 from .approach import turn_to
-from .contract import Command, Percept
+from .contract import Percept
 from .grab import ball_under_chin
 from .holdturn import hold_ball
 from .positioning import wrap_angle
+from .skill import Skill
 
 __all__ = [
     "GOOD_STEPS",
@@ -87,7 +88,7 @@ def good_step(kick: str, turning_cw: bool, step_phase: float, window: float = ST
 Target = Union[tuple[float, float], Callable[[Percept], Optional[tuple[float, float]]]]
 
 
-class TurnKick(Action):
+class TurnKick(Skill):
     """From a held ball: turn toward ``target`` (a field point, or a function of the percept) and kick.
 
     ``good_steps`` is the table of steps to fire at (default: the seed's); tune it as the
@@ -120,8 +121,8 @@ class TurnKick(Action):
         self.fired_at = 0
 
     def decideNextAction(self) -> Decision:
-        percept: Percept = self.frame.percept
-        command: Command = self.frame.command
+        percept = self.frame.percept
+        command = self.frame.command
         if self.fired_at:
             return after_kick(self, self.fired_at, "the kick missed the ball")
         target = self._target(percept)
@@ -148,7 +149,7 @@ class TurnKick(Action):
         return None
 
 
-class ForwardKick(Action):
+class ForwardKick(Skill):
     """Kick a ball lying at the paws straight ahead; DONE once it is away."""
 
     def __init__(self, name: Optional[str] = None) -> None:
@@ -159,7 +160,7 @@ class ForwardKick(Action):
         self.fired = False
 
     def decideNextAction(self) -> Decision:
-        percept: Percept = self.frame.percept
+        percept = self.frame.percept
         ball = percept.ball
         if not self.fired:
             if ball.distance > 0.32 or abs(ball.heading) > 0.3:
@@ -172,7 +173,7 @@ class ForwardKick(Action):
         return None
 
 
-class StepBackward(Action):
+class StepBackward(Skill):
     """Walk backward for ``frames`` frames, keeping a held ball under the chin."""
 
     def __init__(self, frames: int = 30, speed: float = 0.15, name: Optional[str] = None) -> None:
@@ -180,7 +181,7 @@ class StepBackward(Action):
         self.frames, self.speed = frames, speed
 
     def decideNextAction(self) -> Decision:
-        command: Command = self.frame.command
+        command = self.frame.command
         if ball_under_chin(self.frame.percept):
             hold_ball(command)
         command.walk(-self.speed, 0.0, 0.0)

@@ -7,7 +7,7 @@ from typing import Optional
 
 from actionkit import Action
 
-from .contract import Command, Percept
+from .skill import Skill
 
 __all__ = ["GoToPose", "wrap_angle"]
 
@@ -20,7 +20,7 @@ def wrap_angle(a: float) -> float:
     return (a + math.pi) % (2 * math.pi) - math.pi
 
 
-class GoToPose(Action):
+class GoToPose(Skill):
     """Walk to (x, y) on the field and turn to ``theta``; goes on standing once there."""
 
     def __init__(self, x: float, y: float, theta: float, name: Optional[str] = None) -> None:
@@ -28,8 +28,8 @@ class GoToPose(Action):
         self.target = (x, y, theta)
 
     def decideNextAction(self) -> Optional[Action]:
-        percept: Percept = self.frame.percept
-        command: Command = self.frame.command
+        percept = self.frame.percept
+        command = self.frame.command
         pose = percept.pose
         tx, ty, tth = self.target
         dx, dy = tx - pose.x, ty - pose.y

@@ -14,13 +14,13 @@ from __future__ import annotations
 import math
 from typing import Optional
 
-from actionkit import DONE, Action, Band, Decision, fail
+from actionkit import DONE, Band, Decision, fail
 
 from .approach import BALL_LOST_CONFIDENCE, ApproachingBall, head_distance, turn_to
 from .chase import FindBall, look_at_ball
-from .contract import Command, Percept
 from .grab import GrabBall
 from .positioning import wrap_angle
+from .skill import Skill
 
 __all__ = [
     "GRAB_DISTANCE",
@@ -69,12 +69,12 @@ class StuckCheck:
         return self._count >= self.frames
 
 
-class HoverToBall(Action):
+class HoverToBall(Skill):
     """Walk straight at the ball, fast, head on it."""
 
     def decideNextAction(self) -> Decision:
-        percept: Percept = self.frame.percept
-        command: Command = self.frame.command
+        percept = self.frame.percept
+        command = self.frame.command
         ball = percept.ball
         look_at_ball(command, percept)
         forward = command.limits.max_forward * max(0.0, math.cos(ball.heading)) ** 2
@@ -105,7 +105,7 @@ def wall_normal(x: float, y: float, half_length: float, half_width: float,
     return nx / n, ny / n
 
 
-class GetBehindBall(Action):
+class GetBehindBall(Skill):
     """Go to the field side of a ball near a wall, facing the wall; DONE once there."""
 
     def __init__(self, half_length: float, half_width: float, name: Optional[str] = None) -> None:
@@ -113,8 +113,8 @@ class GetBehindBall(Action):
         self.half_length, self.half_width = half_length, half_width
 
     def decideNextAction(self) -> Decision:
-        percept: Percept = self.frame.percept
-        command: Command = self.frame.command
+        percept = self.frame.percept
+        command = self.frame.command
         ball, pose = percept.ball, percept.pose
         normal = wall_normal(ball.field_x, ball.field_y, self.half_length, self.half_width,
                              WALL_MARGIN + WALL_HYSTERESIS + 0.042)
@@ -140,7 +140,7 @@ class GetBehindBall(Action):
         return None
 
 
-class RunToGrabBall(Action):
+class RunToGrabBall(Skill):
     """Get the ball under the chin from anywhere; DONE (or outState) holding it."""
 
     def __init__(self, field_length: float = 5.4, field_width: float = 3.6,
@@ -175,7 +175,7 @@ class RunToGrabBall(Action):
         self.stuck.reset()
 
     def decideNextAction(self) -> Decision:
-        percept: Percept = self.frame.percept
+        percept = self.frame.percept
         ball = percept.ball
         if self.subState is self.grab and self.grab.inRun:
             end = self.runSubState()

@@ -25,12 +25,13 @@ import random
 from collections.abc import Callable
 from typing import Optional
 
-from actionkit import Action, Decision
+from actionkit import Decision
 
 from ..chase import FindBall
 from ..contract import FRAME_RATE, Percept, RobotSeen
 from ..kick import PASSES, TurnKick
 from ..runtograb import HoverToBall, RunToGrabBall
+from ..skill import Skill
 from .common import (
     BlockingHold,
     GetOpen,
@@ -75,7 +76,7 @@ def choose(policy: str, percept: Percept, rng: random.Random, held: float) -> Op
     return max(mates, key=score).number
 
 
-class Taker(Action):
+class Taker(Skill):
     """Hand-coded taker: chase the ball if one of the two nearest takers, else mark."""
 
     def __init__(self) -> None:
@@ -85,7 +86,7 @@ class Taker(Action):
         self.mark = MarkKeeper()
 
     def decideNextAction(self) -> Decision:
-        percept: Percept = self.frame.percept
+        percept = self.frame.percept
         if percept.ball.confidence < 0.3:
             self.subState = self.find
         else:
@@ -97,7 +98,7 @@ class Taker(Action):
         return None
 
 
-class MarkKeeper(Action):
+class MarkKeeper(Skill):
     """Stand between the ball and the keeper the chasers leave most open."""
 
     def __init__(self) -> None:
@@ -106,7 +107,7 @@ class MarkKeeper(Action):
         self.go = GoTo("Mark")
 
     def decideNextAction(self) -> Decision:
-        percept: Percept = self.frame.percept
+        percept = self.frame.percept
         keepers = [o for o in percept.opponents if o.confidence > 0.15]
         bx, by = ball_point(percept)
         if not keepers:
@@ -120,7 +121,7 @@ class MarkKeeper(Action):
         return None
 
 
-class BenchmarkKeeper(Action):
+class BenchmarkKeeper(Skill):
     """A keeper of the keepaway benchmark with one of ``POLICIES`` deciding for the ball holder."""
 
     def __init__(self, policy: str, region: float, seed: int = 0) -> None:
@@ -137,7 +138,7 @@ class BenchmarkKeeper(Action):
         self.sense = HoldSense()
 
     def decideNextAction(self) -> Decision:
-        percept: Percept = self.frame.percept
+        percept = self.frame.percept
         holding = self.sense.update(percept)
         if self.passing is not None and self.subState is self.passing and self.passing.inRun:
             if self.runSubState() is None:

@@ -5,14 +5,15 @@ from __future__ import annotations
 import math
 from typing import Optional
 
-from actionkit import Action, Decision
+from actionkit import Decision
 
 from ..approach import turn_to
 from ..chase import look_at_ball
-from ..contract import Command, Percept, RobotLimits, RobotSeen
+from ..contract import Percept, RobotLimits, RobotSeen
 from ..grab import ball_under_chin
 from ..holdturn import hold_ball
 from ..positioning import wrap_angle
+from ..skill import Skill
 from .positioning import INSET
 
 __all__ = [
@@ -106,7 +107,7 @@ def top_speed(ux: float, uy: float, limits: RobotLimits) -> float:
     return min(along, side)
 
 
-class GoTo(Action):
+class GoTo(Skill):
     """Walk to a field point (set ``target`` each frame), facing the ball, head on the ball.
 
     With ``face_target_beyond`` set, a target farther than that is walked to nose first
@@ -120,8 +121,8 @@ class GoTo(Action):
         self.face_target_beyond = face_target_beyond
 
     def decideNextAction(self) -> Decision:
-        percept: Percept = self.frame.percept
-        command: Command = self.frame.command
+        percept = self.frame.percept
+        command = self.frame.command
         pose = percept.pose
         tx, ty = self.target
         dx, dy = tx - pose.x, ty - pose.y
@@ -148,7 +149,7 @@ class GoTo(Action):
         return None
 
 
-class GetOpen(Action):
+class GetOpen(Skill):
     """Stand where a pass can reach this robot safely: the benchmark's GetOpen, simplified.
 
     Candidates on a 3 x 3 grid inside the region; score = distance to the nearest taker
@@ -163,7 +164,7 @@ class GetOpen(Action):
         self.subState = self.go
 
     def decideNextAction(self) -> Decision:
-        percept: Percept = self.frame.percept
+        percept = self.frame.percept
         ball = ball_point(percept)
         me = (percept.pose.x, percept.pose.y)
         takers = [o for o in percept.opponents if o.confidence > KNOWN]
@@ -191,7 +192,7 @@ def lane_angle(frm: tuple[float, float], to: tuple[float, float], taker: tuple[f
     return abs(wrap_angle(a - b))
 
 
-class BlockingHold(Action):
+class BlockingHold(Skill):
     """Hold the ball under the chin, turning the body so it stays between ball and opponent.
 
     The seed's BlockingDog (4.3.2.7): the ball is on the far side of the body from the
@@ -199,8 +200,8 @@ class BlockingHold(Action):
     """
 
     def decideNextAction(self) -> Decision:
-        percept: Percept = self.frame.percept
-        command: Command = self.frame.command
+        percept = self.frame.percept
+        command = self.frame.command
         hold_ball(command)
         opponent = nearest_opponent(percept)
         if opponent is None:

@@ -22,13 +22,14 @@ import math
 from collections.abc import Sequence
 from typing import Optional
 
-from actionkit import Action, Decision, fail
+from actionkit import Decision, fail
 
 from ..approach import turn_to
-from ..contract import Command, Percept
+from ..contract import Percept
 from ..holdturn import hold_ball
 from ..kick import HELD_BALL_AHEAD, after_kick, good_step
 from ..positioning import wrap_angle
+from ..skill import Skill
 
 __all__ = [
     "KeepAwayCarry",
@@ -128,7 +129,7 @@ def away_heading(me: Point, takers: Sequence[Point], region: float) -> float:
     return math.atan2(-me[1], -me[0])
 
 
-class WalkingPass(Action):
+class WalkingPass(Skill):
     """From a held ball: turn toward teammate ``receiver`` while walking ``forward`` m/s, then tap.
 
     Set ``time_left`` (s before the ball is lost, e.g. to the hold limit): under ``HURRY`` the
@@ -161,8 +162,8 @@ class WalkingPass(Action):
         return None
 
     def decideNextAction(self) -> Decision:
-        percept: Percept = self.frame.percept
-        command: Command = self.frame.command
+        percept = self.frame.percept
+        command = self.frame.command
         if self.fired:
             return after_kick(self, self.fired_at, "the pass missed the ball")
         target = self.target(percept)
@@ -196,7 +197,7 @@ class WalkingPass(Action):
         return None
 
 
-class KeepAwayCarry(Action):
+class KeepAwayCarry(Skill):
     """Holding the ball, turn away from the takers and walk away, keeping inside the region.
 
     Set ``heading`` (field, rad) each frame; walks when roughly facing it.
@@ -207,8 +208,8 @@ class KeepAwayCarry(Action):
         self.heading = 0.0
 
     def decideNextAction(self) -> Decision:
-        percept: Percept = self.frame.percept
-        command: Command = self.frame.command
+        percept = self.frame.percept
+        command = self.frame.command
         hold_ball(command)
         err = wrap_angle(self.heading - percept.pose.theta)
         forward = CARRY_SPEED * max(0.0, math.cos(err)) ** 2

@@ -19,13 +19,14 @@ from __future__ import annotations
 import math
 from typing import Optional
 
-from actionkit import Action, Decision
+from actionkit import Decision
 
 from ..approach import head_distance, turn_to
 from ..chase import look_at_ball
-from ..contract import FRAME_TIME, Command, Percept
+from ..contract import FRAME_TIME, Percept
 from ..grab import GRABBING_MOUTH_OPEN
 from ..positioning import wrap_angle
+from ..skill import Skill
 
 __all__ = ["ROLLING", "TRAP_TILT", "TrapBall", "ball_velocity", "intercept", "reach_frames", "roll_path"]
 
@@ -76,12 +77,12 @@ def ball_velocity(percept: Percept) -> tuple[float, float]:
     return c * ball.vx - s * ball.vy, s * ball.vx + c * ball.vy
 
 
-class TrapBall(Action):
+class TrapBall(Skill):
     """Meet the ball on its path and take it under the chin (see the module docstring)."""
 
     def decideNextAction(self) -> Decision:
-        percept: Percept = self.frame.percept
-        command: Command = self.frame.command
+        percept = self.frame.percept
+        command = self.frame.command
         ball, pose = percept.ball, percept.pose
         limits = command.limits
         c, s = math.cos(pose.theta), math.sin(pose.theta)

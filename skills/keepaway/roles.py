@@ -46,17 +46,18 @@ from __future__ import annotations
 import math
 from typing import Any, NamedTuple, Optional
 
-from actionkit import Action, Decision, Ladder
+from actionkit import Decision, Ladder
 
 from ..approach import turn_to
 from ..chase import look_at_ball
-from ..contract import FRAME_RATE, HOLD_LIMIT, Command, Percept
+from ..contract import FRAME_RATE, HOLD_LIMIT, Percept
 from ..holdturn import hold_ball
 from ..kick import HELD_BALL_AHEAD
 from ..positioning import wrap_angle
 from ..radio_keys import EXPECT, RESET
 from ..robot import RobotInfo
 from ..runtograb import RunToGrabBall
+from ..skill import Skill
 from .common import (
     BlockingHold,
     GoTo,
@@ -159,7 +160,7 @@ def _best_receiver(percept: Percept, region: float, count: int) -> Optional[int]
     return best[0] if best is not None else None
 
 
-class Attacker(Action):
+class Attacker(Skill):
     """Handle the ball: fetch it, then hold, pass or keep it away (see the module docstring)."""
 
     def __init__(self, keeper: Keeper) -> None:
@@ -185,7 +186,7 @@ class Attacker(Action):
         self.subState = self.fetch
 
     def decideNextAction(self) -> Decision:
-        percept: Percept = self.frame.percept
+        percept = self.frame.percept
         holding = self.keeper.holding
         self.held = self.held + 1 if holding else 0  # counted on every frame, passing or not
         passing = self.subState if self.subState in (self.smart, self.panic) else None
@@ -229,7 +230,7 @@ class Attacker(Action):
         return lane_margin(frm, (mate.x, mate.y), coming) < LANE_GOOD
 
 
-class AimedHold(Action):
+class AimedHold(Skill):
     """NormalBallState (4.3.2.1): hold and wait, already turned toward the best receiver,
     so a pass needs little turning when the opponent comes."""
 
@@ -238,8 +239,8 @@ class AimedHold(Action):
         self.keeper = keeper
 
     def decideNextAction(self) -> Decision:
-        percept: Percept = self.frame.percept
-        command: Command = self.frame.command
+        percept = self.frame.percept
+        command = self.frame.command
         hold_ball(command)
         receiver = _best_receiver(percept, self.keeper.region, self.keeper.taker_count)
         mate = next((t for t in percept.teammates if t.number == receiver), None)
@@ -251,7 +252,7 @@ class AimedHold(Action):
         return None
 
 
-class EdgeBallState(Action):
+class EdgeBallState(Skill):
     """Holding the ball near the region's edge: turn toward the middle (4.3.2.2)."""
 
     def __init__(self, region: float) -> None:
@@ -259,8 +260,8 @@ class EdgeBallState(Action):
         self.region = region
 
     def decideNextAction(self) -> Decision:
-        percept: Percept = self.frame.percept
-        command: Command = self.frame.command
+        percept = self.frame.percept
+        command = self.frame.command
         hold_ball(command)
         pose = percept.pose
         err = wrap_angle(math.atan2(-pose.y, -pose.x) - pose.theta)
@@ -268,7 +269,7 @@ class EdgeBallState(Action):
         return None
 
 
-class SmartPassing(Action):
+class SmartPassing(Skill):
     """SmartPassing (4.3.2.6): pass to the best teammate once its lane is open; until then
     KeepAway (4.3.2.5), carrying the ball away from the takers. The token goes to the
     receiver as the tap fires.
@@ -304,7 +305,7 @@ class SmartPassing(Action):
         self.subState = self.carry
 
     def decideNextAction(self) -> Decision:
-        percept: Percept = self.frame.percept
+        percept = self.frame.percept
         takers = _takers(percept, self.keeper.taker_count)
         threatened = any(math.hypot(x - percept.pose.x, y - percept.pose.y) < CARRY_WHEN for x, y in takers)
         if self.fired:
@@ -386,7 +387,7 @@ class PanicBallState(SmartPassing):
         super().__init__(keeper, "PanicBallState", open_lane=LANE_PANIC)
 
 
-class ExpectBallFromTeammate(Action):
+class ExpectBallFromTeammate(Skill):
     """Run to where a pass should land (4.4.3); once the ball is seen, meet it (TrapBall).
 
     DONE after 2 s (``EXPECT_TIME``): by then the token has come, or the pass went elsewhere.
@@ -403,7 +404,7 @@ class ExpectBallFromTeammate(Action):
         self.subState = self.go
 
     def decideNextAction(self) -> Decision:
-        percept: Percept = self.frame.percept
+        percept = self.frame.percept
         if self.counter > EXPECT_TIME:
             return self.outState
         if percept.ball.seen and self.counter > 3:
@@ -416,12 +417,12 @@ class ExpectBallFromTeammate(Action):
         self.go.target = self.landing
         self.runSubState()
         if not percept.ball.seen:  # sweep the head toward where the ball comes from
-            command: Command = self.frame.command
+            command = self.frame.command
             command.head(0.6 * math.sin(self.counter / 4), -0.35)
         return None
 
 
-class Supporter(Action):
+class Supporter(Skill):
     """Position to receive (4.4.2), track ball and opponent, expect passes (4.4.3)."""
 
     def __init__(self, keeper: Keeper) -> None:
@@ -438,7 +439,7 @@ class Supporter(Action):
         self.subState = self.expect
 
     def decideNextAction(self) -> Decision:
-        percept: Percept = self.frame.percept
+        percept = self.frame.percept
         if self.keeper.holding:  # took the ball before the token came: keep it, the token follows
             hold_ball(self.frame.command)
             self.frame.command.walk(0.0, 0.0, 0.0)
@@ -472,14 +473,14 @@ class Supporter(Action):
         self.frame.command.mouth(0.0)  # a supporter's open mouth would grab a ball it walks into
         phase = self.counter % LOOK_OPPONENT_EVERY
         if opponent is not None and phase < LOOK_OPPONENT_FOR:
-            command: Command = self.frame.command
+            command = self.frame.command
             command.head(wrap_angle(opponent.heading), -0.25)  # glance at the opponent
         elif percept.ball.confidence > 0.3:
             look_at_ball(self.frame.command, percept)  # HelpTrackingBall (4.4.4)
         return None
 
 
-class Keeper(Action):
+class Keeper(Skill):
     """A keepaway keeper: the token decides its role each frame."""
 
     def __init__(self, info: RobotInfo) -> None:
@@ -520,7 +521,7 @@ class Keeper(Action):
         self.last_passer = (pose.x, pose.y)
 
     def decideNextAction(self) -> Decision:
-        percept: Percept = self.frame.percept
+        percept = self.frame.percept
         self.holding = self.sense.update(percept)
         token = self.token
         for sender, payload in token_messages(percept.radio):
@@ -557,7 +558,7 @@ class Keeper(Action):
             self.subState = self.supporter
             self._maybe_request(percept)
         self.runSubState()
-        command: Command = self.frame.command
+        command = self.frame.command
         if self._say_reset > 0:
             self._say_reset -= 1
             try:
