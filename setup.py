@@ -25,8 +25,8 @@ import sys
 from setuptools import setup
 
 COMPILED = [
-    "sim/camera.py", "sim/noise.py", "sim/radio.py", "sim/field2d/body.py",
-    "sim/field2d/referee.py", "sim/field2d/world.py", "skills/worldmodel.py",
+    "sim/camera.py", "sim/noise.py", "sim/radio.py", "sim/world.py", "sim/field2d/body.py",
+    "sim/referee.py", "sim/field2d/world.py", "skills/worldmodel.py",
 ]
 
 

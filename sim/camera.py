@@ -10,7 +10,7 @@ vertical one follows the head tilt and the camera height, so a head pushed down 
 only the carpet right in front), within range, and not while held under the chin. A
 sighting misses more often, and is noisier, far away and while the camera turns fast
 (motion blur). Distance noise grows with distance (``DIST_SD``). The ERS-7 camera's
-numbers are field2d's ``params`` for now.
+numbers are ``sim.ers7``'s.
 """
 
 from __future__ import annotations
@@ -21,7 +21,8 @@ from typing import Final, NamedTuple, Optional, final
 
 from skills.worldmodel import BallSighting, RobotSighting
 
-from .field2d import params as P
+from . import ers7 as P
+from .field import BALL_RADIUS, FieldSpec
 from .noise import Noise
 
 __all__ = [
@@ -82,7 +83,7 @@ class Eye:
 # module's constants are module-level names: this code runs for every robot every frame.
 _PI = math.pi
 _TWO_PI = 2 * math.pi
-_BALL_CENTRE = P.BALL_RADIUS  # m above the carpet
+_BALL_CENTRE = BALL_RADIUS  # m above the carpet
 _ROBOT_CENTRE = 0.15  # m above the carpet: where the camera aims at a robot
 _BALL_RANGE = P.BALL_RANGE
 _ROBOT_RANGE = P.ROBOT_RANGE
@@ -94,7 +95,7 @@ _DIST_SD_0, _DIST_SD_1, _DIST_SD_2 = P.DIST_SD
 _HEADING_SD_0, _HEADING_SD_1 = P.HEADING_SD
 _IR_RANGE = P.IR_RANGE
 _IR_SD = P.IR_SD
-_BALL_R2 = P.BALL_RADIUS * P.BALL_RADIUS
+_BALL_R2 = BALL_RADIUS * BALL_RADIUS
 _atan2, _hypot, _sqrt = math.atan2, math.hypot, math.sqrt
 _cos, _sin, _tan = math.cos, math.sin, math.tan
 _CHIN_BLIND_TILT = P.CHIN_BLIND_TILT
@@ -193,7 +194,7 @@ class FieldGeometry(NamedTuple):
     walls: bool
 
     @classmethod
-    def of(cls, spec: P.FieldSpec) -> FieldGeometry:
+    def of(cls, spec: FieldSpec) -> FieldGeometry:
         """The geometry of ``spec``."""
         return cls(spec.length / 2, spec.width / 2, spec.goal_width / 2, spec.goal_depth, spec.walls)
 

@@ -33,7 +33,7 @@ from actionkit.trace import load_jsonl
 from skills.contract import FRAME_RATE
 
 from .fault import FailFastError, Fault, FaultLog, error_line
-from .field2d import FieldSpec
+from .field import FieldSpec
 from .radio import RadioConfig
 from .replay import write_replay
 from .runner import SIMS, TASKS, MatchResult, PlayerError, build_world, load_player, max_team_size, play

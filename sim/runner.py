@@ -27,10 +27,12 @@ from actionkit import Action
 from skills.contract import FRAME_RATE
 from skills.robot import Robot, RobotInfo
 
+from .ers7 import BODY_LENGTH
 from .fault import FaultGuard, FaultLog, error_line, fault_site, shown_file
-from .field2d import Field2D, FieldSpec, GameReferee, KeepawayReferee
-from .field2d.params import BODY_LENGTH
+from .field import FieldSpec
+from .field2d import Field2D
 from .radio import Radio, RadioConfig
+from .referee import GameReferee, KeepawayReferee
 from .trace import TraceWriter
 
 if TYPE_CHECKING:

@@ -32,7 +32,7 @@ from actionkit import TraceEvent
 from actionkit.report import defined_actions
 from skills.contract import FRAME_RATE
 
-from .field2d import params as P
+from . import ers7
 
 __all__ = [
     "BALL_FIELDS", "ROBOT_FIELDS", "TRACE_FORMAT", "Trace", "TraceError", "TraceWriter", "read_trace",
@@ -75,7 +75,7 @@ class TraceWriter:
             "frame_rate": FRAME_RATE,
             "seed": world.seed,
             "field": asdict(world.spec),
-            "hfov": P.HFOV,
+            "hfov": ers7.HFOV,
             "region": getattr(world.referee, "size", None),
             "radio_delay": radio.delay if radio is not None else 0,
             "robots": robots,

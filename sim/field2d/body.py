@@ -10,14 +10,14 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from typing import Optional
+from typing import Any, Optional
 
 import pymunk
 
-from skills.contract import ERS7, FRAME_RATE, Command, RobotLimits
+from skills.contract import ERS7, FRAME_TIME, Command, RobotLimits
 
-from ..camera import Eye
 from ..noise import Noise
+from ..world import SimulatedRobot, approach
 from . import params as P
 
 __all__ = ["SimRobot"]
@@ -41,30 +41,14 @@ _set_angular_velocity: Callable[[pymunk.Body, float], None] = (
     pymunk.Body.angular_velocity.fset)  # type: ignore[attr-defined]
 
 
-def _approach(value: float, target: float, step: float) -> float:
-    """``value`` moved toward ``target`` by at most ``step``."""
-    if value < target:
-        value += step
-        return value if value < target else target
-    if value > target:
-        value -= step
-        return value if value > target else target
-    return target
-
-
-class SimRobot:
+class SimRobot(SimulatedRobot):
     """One robot's body and actuators; ``apply`` takes a Command, ``after_physics`` updates."""
 
     # Slots: the frame loop reads and writes these attributes many times a frame, and a
     # slot is faster than an instance dict of this many keys.
     __slots__ = (
-        "_pan_target", "_tilt_target", "a", "body", "c", "cam_x", "cam_y", "cam_z", "control", "fallen",
-        "gear", "group", "hold_filter", "hold_joint", "hold_y", "indicators", "kicked", "leg_load",
-        "limits", "mouth", "mouth_command", "number", "odometry", "pan", "pan_rate", "pivot",
-        "pose_error", "rng", "s", "shape", "space", "special", "special_cw", "special_frame",
-        "frames", "held_since", "grab_ban_until",
-        "special_phase", "step_phase",
-        "team", "tilt", "v_forward", "v_left", "v_turn", "w", "x", "y",
+        "_pan_target", "_tilt_target", "body", "control", "gear", "group", "hold_filter", "hold_y", "pivot",
+        "shape", "space", "special_cw", "special_frame", "special_phase", "v_forward", "v_left", "v_turn",
     )
 
     def __init__(
@@ -76,10 +60,7 @@ class SimRobot:
         rng: Noise,
         limits: RobotLimits = ERS7,
     ) -> None:
-        self.number = number
-        self.team = team
-        self.limits = limits
-        self.rng = rng
+        super().__init__(number, team, limits, rng)
         moment = pymunk.moment_for_box(P.BODY_MASS, (P.BODY_LENGTH, P.BODY_WIDTH))
         self.body = body = pymunk.Body(P.BODY_MASS, moment)
         self.group = number + 1
@@ -97,9 +78,7 @@ class SimRobot:
         space.add(body, shape, control, pivot, gear)
         self.space = space
         self.hold_filter = pymunk.ShapeFilter(group=self.group)
-        self.hold_joint: Optional[pymunk.PivotJoint] = None
         self.hold_y = 0.0
-        self.cam_z = P.CAMERA_HEIGHT  # m: the camera's height; a legged simulator updates it
         self.reset(pose)
 
     def reset(self, pose: tuple[float, float, float]) -> None:
@@ -118,7 +97,7 @@ class SimRobot:
         self.pan_rate = 0.0
         self.mouth_command = 0.0
         self.mouth = 0.0
-        self.special: Optional[str] = None
+        self.special = None
         self.special_frame = 0
         self.frames = 0  # frames since the last reset, counted after each frame's physics
         self.held_since = 0
@@ -130,8 +109,8 @@ class SimRobot:
         self.odometry = (0.0, 0.0, 0.0)
         self.pose_error = [0.0, 0.0, 0.0]
         self.fallen = False
-        self.indicators: dict[str, float] = {}
-        self.kicked: Optional[tuple[str, float, float]] = None  # (kick, strength, direction)
+        self.indicators = {}
+        self.kicked = None
         if self.hold_joint is not None:
             self.space.remove(self.hold_joint)
             self.hold_joint = None
@@ -150,41 +129,16 @@ class SimRobot:
         self.cam_y = y + _CAMERA_FORWARD * s
         self.w = body.angular_velocity
 
-    # ----- geometry ------------------------------------------------------------------------
-    @property
-    def pose(self) -> tuple[float, float, float]:
-        """(x, y, theta) at the end of the last frame."""
-        return self.x, self.y, self.a
-
-    @property
-    def holding(self) -> bool:
-        return self.hold_joint is not None
-
-    @property
-    def eye(self) -> Eye:
-        """Its head camera now, as the camera model (``sim.camera``) reads it."""
-        return Eye(self.x, self.y, self.a, self.cam_x, self.cam_y, self.cam_z, self.pan, self.tilt,
-                   self.w + self.pan_rate, self.hold_joint is not None, self.team)
-
-    @property
-    def hold_seconds(self) -> float:
-        """How long the ball has been under the chin this grab (0 if not held)."""
-        return (self.frames - self.held_since) / FRAME_RATE if self.hold_joint is not None else 0.0
-
-    def take_ball(self, ball: pymunk.Body, ban_frames: int) -> None:
+    # ----- the referee ---------------------------------------------------------------------
+    def take_ball(self, ball: Any, ban_frames: int) -> None:
         """A referee takes the ball away; the robot cannot grab again for ``ban_frames``."""
         self.release(ball)
         self.grab_ban_until = self.frames + ban_frames
 
-    def to_local(self, x: float, y: float) -> tuple[float, float]:
-        """Field point -> robot frame (x forward, y left), by the last frame's pose."""
-        c, s = self.c, self.s
-        dx, dy = x - self.x, y - self.y
-        return c * dx + s * dy, -s * dx + c * dy
-
     # ----- commands ------------------------------------------------------------------------
-    def apply(self, command: Optional[Command], dt: float) -> None:
+    def apply(self, command: Optional[Command]) -> None:
         """Turn one frame's Command into actuator targets (None or empty: freeze)."""
+        dt = FRAME_TIME
         fwd = left = turn = 0.0
         pan_target, tilt_target = self.pan, self.tilt
         if command is not None:
@@ -217,9 +171,9 @@ class SimRobot:
         # Each ramp skips the call when already at its target (often so: standing, not
         # strafing, mouth shut); _approach would return the target then too.
         vf, vl, vt = self.v_forward, self.v_left, self.v_turn
-        vf = self.v_forward = fwd if vf == fwd else _approach(vf, fwd, _ACCEL_FORWARD * dt)
-        vl = self.v_left = left if vl == left else _approach(vl, left, _ACCEL_LEFT * dt)
-        vt = self.v_turn = turn if vt == turn else _approach(vt, turn, _ACCEL_TURN * dt)
+        vf = self.v_forward = fwd if vf == fwd else approach(vf, fwd, _ACCEL_FORWARD * dt)
+        vl = self.v_left = left if vl == left else approach(vl, left, _ACCEL_LEFT * dt)
+        vt = self.v_turn = turn if vt == turn else approach(vt, turn, _ACCEL_TURN * dt)
         c, s = self.c, self.s
         # The control body's position is irrelevant: both joints act on velocities only.
         control = self.control
@@ -228,15 +182,15 @@ class SimRobot:
         # Head and mouth move toward their targets at their joint speeds.
         step = _HEAD_SPEED * dt
         pan, tilt, mouth = self.pan, self.tilt, self.mouth
-        new_pan = self.pan = pan_target if pan == pan_target else _approach(pan, pan_target, step)
+        new_pan = self.pan = pan_target if pan == pan_target else approach(pan, pan_target, step)
         self.pan_rate = (new_pan - pan) / dt
-        self.tilt = tilt_target if tilt == tilt_target else _approach(tilt, tilt_target, step)
+        self.tilt = tilt_target if tilt == tilt_target else approach(tilt, tilt_target, step)
         target = self.mouth_command
         if self.hold_joint is not None and target > _MOUTH_BLOCKED:
             target = _MOUTH_BLOCKED  # the ball under the chin stops the jaw (seed 4.3.1.2)
             if mouth > _MOUTH_BLOCKED:
                 mouth = _MOUTH_BLOCKED
-        self.mouth = target if mouth == target else _approach(mouth, target, _MOUTH_SPEED * dt)
+        self.mouth = target if mouth == target else approach(mouth, target, _MOUTH_SPEED * dt)
 
     # ----- after the physics of one frame ----------------------------------------------------
     def after_physics(self, ball: pymunk.Body, dt: float) -> None:

@@ -23,9 +23,9 @@ import numpy as np
 
 from skills.contract import ERS7, Command, RobotLimits
 
-from ..camera import Eye
-from ..field2d import params as F2
+from .. import ers7
 from ..noise import Noise
+from ..world import SimulatedRobot, approach
 from . import params as P
 from ._mujoco import mujoco
 from .gait import DEFAULT_WALK, EllipticalWalk, WalkParams
@@ -45,14 +45,6 @@ from .specials import (
 __all__ = ["HELD", "MjRobot"]
 
 
-def _approach(value: float, target: float, step: float) -> float:
-    """``value`` moved toward ``target`` by at most ``step``."""
-    if value < target - step:
-        return value + step
-    if value > target + step:
-        return value - step
-    return target
-
 HELD = object()
 """``MjRobot.hold_joint`` while the ball sits under the chin (its eye's ``held``)."""
 
@@ -60,50 +52,32 @@ _SLIP_SD = 0.02  # relative odometry noise per frame
 _ODOMETRY_SD = 0.04
 _GRAB_ZONE_X = (P.CHEST_FRONT - 0.01, P.CHEST_FRONT + 0.16)  # m ahead of the torso centre
 _GRAB_ZONE_Y = 0.05  # m either side
-_HOLD_TILT = -0.7  # rad: head at least this far down to hold (field2d's HOLD_TILT)
+_HOLD_TILT = ers7.HOLD_TILT  # rad: head at least this far down to hold
 _CHIN_TOUCH = 0.05  # N on the chin patch that counts as a touch
-_GRAB_MOUTH = 0.25  # rad: mouth at least this open for the grab posture
-_HEAD_STEP = F2.HEAD_SPEED * P.JOINT_FRAME  # rad per joint frame
-_MOUTH_STEP = F2.MOUTH_SPEED * P.JOINT_FRAME  # fully open in 13 frames (seed 4.3.1.2)
+_GRAB_MOUTH = ers7.GRAB_MOUTH_MIN  # rad: mouth at least this open for the grab posture
+_HEAD_STEP = ers7.HEAD_SPEED * P.JOINT_FRAME  # rad per joint frame
+_MOUTH_STEP = ers7.MOUTH_SPEED * P.JOINT_FRAME  # fully open in 13 frames (seed 4.3.1.2)
 _RAISE_STEP = 0.2 * P.JOINT_FRAME  # m per joint frame: posture height changes at 0.2 m/s
 _LEG_FRONT = (True, True, False, False)
 _LEG_LEFT = (True, False, True, False)
 _atan2, _cos, _sin, _hypot = math.atan2, math.cos, math.sin, math.hypot
 
 
-class MjRobot:
-    """A robot's handles into the model and its per-frame state, in field2d's attribute names."""
+class MjRobot(SimulatedRobot):
+    """A robot's handles into the model and its per-frame state (the contract's names: sim.world)."""
 
     def __init__(self, number: int, team: int, prefix: str, limits: RobotLimits = ERS7,
                  rng: Optional[Noise] = None, walk: WalkParams = DEFAULT_WALK) -> None:
-        self.number = number
-        self.team = team
+        super().__init__(number, team, limits, rng or Noise(number))
         self.prefix = prefix
-        self.limits = limits
-        self.rng = rng or Noise(number)
         self.gait = EllipticalWalk(walk)
         self.model: Any = None
         self.data: Any = None
-        self.x = self.y = self.a = 0.0
-        self.c, self.s = 1.0, 0.0
-        self.cam_x = self.cam_y = 0.0
-        self.cam_z = F2.CAMERA_HEIGHT  # the head camera's real height once the physics runs
-        self.w = 0.0
-        self.pan = self.tilt = self.pan_rate = self.mouth = 0.0
-        self.head_pan = self.head_tilt = 0.0  # joint angles
+        self.joint_pan = self.joint_tilt = 0.0  # the head's joint angles
         self.pan_target = self.tilt_target = 0.0
-        self.mouth_command = 0.0
-        self.hold_joint: Optional[object] = None
-        self.held_since = 0
-        self.grab_ban_until = 0
-        self.frames = 0
-        self.chin = False
+        self.chin_touch = False
         self.infrared = P.IR_RANGE
-        self.leg_load = 0.0
-        self.step_phase = 0.0
-        self.fallen = False
         self._tipped = 0
-        self.special: Optional[str] = None
         self._special_traj: Optional[Trajectory] = None
         self._special_t = 0.0
         self._special_len = 0.0
@@ -112,13 +86,7 @@ class MjRobot:
         self.get_up_kind = ""  # which GET_UPS entry the last get-up ran
         self.left_z = 0.0  # the torso's y (left) axis, upward component (the IMU's gravity)
         self.nose_z = 0.0  # its x (forward) axis, upward component
-        self.odometry = (0.0, 0.0, 0.0)
-        self.pose_error = [0.0, 0.0, 0.0]
-        self.indicators: dict[str, float] = {}
-        self.kicked: Optional[tuple[str, float, float]] = None
         self.up_z = 1.0
-        # The head camera's real pose, read after each frame's physics (``after_physics``).
-        self.eye = Eye(0.0, 0.0, 0.0, 0.0, 0.0, self.cam_z, 0.0, 0.0, 0.0, False, team)
 
     # ----- binding to a compiled model ---------------------------------------------------------
     def bind(self, model: Any, data: Any, actuator0: int) -> None:
@@ -151,7 +119,7 @@ class MjRobot:
         self._ctrl_view = data.ctrl[self.a0:self.a1]
         self._force_view = data.actuator_force[self.a0:self.a0 + 12]
 
-    def place(self, pose: tuple[float, float, float]) -> None:
+    def reset(self, pose: tuple[float, float, float]) -> None:
         """Stand the robot at ``pose`` (x, y, theta): legs at home, head level, still."""
         d = self.data
         x, y, theta = pose
@@ -183,26 +151,20 @@ class MjRobot:
         self._ctrl_view[:12] = targets
         self._ctrl_view[12:] = self._head
 
-    # ----- geometry ------------------------------------------------------------------------------
+    # ----- sensed values ---------------------------------------------------------------------------
     @property
-    def pose(self) -> tuple[float, float, float]:
-        """(x, y, theta) of the torso at the end of the last frame."""
-        return self.x, self.y, self.a
+    def chin(self) -> bool:
+        """The chin patch's touch sensor (a contact force over ``_CHIN_TOUCH``)."""
+        return self.chin_touch
 
     @property
-    def holding(self) -> bool:
-        return self.hold_joint is not None
+    def head_pan(self) -> float:
+        """The pan joint's angle (the camera's ``pan`` also counts the nod and the body's tilt)."""
+        return self.joint_pan
 
     @property
-    def hold_seconds(self) -> float:
-        """How long the ball has been under the chin (0 if not held)."""
-        return (self.frames - self.held_since) / P.FRAME_RATE if self.hold_joint is not None else 0.0
-
-    def to_local(self, x: float, y: float) -> tuple[float, float]:
-        """Field point -> robot frame (x forward, y left), by the last frame's pose."""
-        c, s = self.c, self.s
-        dx, dy = x - self.x, y - self.y
-        return c * dx + s * dy, -s * dx + c * dy
+    def head_tilt(self) -> float:
+        return self.joint_tilt
 
     # ----- commands ------------------------------------------------------------------------------
     def apply(self, command: Optional[Command]) -> None:
@@ -325,23 +287,23 @@ class MjRobot:
             self._grab_t = 0.0
             lift = 0.0
         gait = self.gait
-        gait.raise_front(_approach(gait.front_raise, lift, _RAISE_STEP))
-        # Servo targets move at the joints' speeds (field2d's HEAD_SPEED and MOUTH_SPEED).
+        gait.raise_front(approach(gait.front_raise, lift, _RAISE_STEP))
+        # Servo targets move at the joints' speeds (the ERS-7's HEAD_SPEED and MOUTH_SPEED, sim.ers7).
         head = self._head
         tilt, pan, nod, mouth = head
         t = self.tilt_target
         if tilt != t:
-            tilt = head[0] = _approach(tilt, t, _HEAD_STEP)
+            tilt = head[0] = approach(tilt, t, _HEAD_STEP)
         t = self.pan_target
         if pan != t:
-            head[1] = _approach(pan, t, _HEAD_STEP)
+            head[1] = approach(pan, t, _HEAD_STEP)
         # The grab posture: head down with the mouth open nods the head up over the ball.
         t = P.GRAB_NOD if self.mouth_command >= _GRAB_MOUTH else 0.0
         if nod != t:
-            head[2] = _approach(nod, t, _HEAD_STEP)
+            head[2] = approach(nod, t, _HEAD_STEP)
         t = self.mouth_command
         if mouth != t:
-            head[3] = _approach(mouth, t, _MOUTH_STEP)
+            head[3] = approach(mouth, t, _MOUTH_STEP)
         view[12:] = head
 
     def _touches_ball(self) -> bool:
@@ -380,13 +342,13 @@ class MjRobot:
         self.pan_rate = (pan - self.pan) / frame_time
         self.pan = pan
         self.tilt = _atan2(fz, _hypot(fx, fy))
-        self.head_pan = float(qpos[self.q_pan])
-        self.head_tilt = float(qpos[self.q_tilt])
+        self.joint_pan = float(qpos[self.q_pan])
+        self.joint_tilt = float(qpos[self.q_tilt])
         self.mouth = float(qpos[self.q_mouth])
         sensordata = d.sensordata
         ir = float(sensordata[self.ir_adr])
         self.infrared = ir if 0.0 <= ir < P.IR_RANGE else P.IR_RANGE
-        self.chin = float(sensordata[self.chin_adr]) > _CHIN_TOUCH
+        self.chin_touch = float(sensordata[self.chin_adr]) > _CHIN_TOUCH
         # Leg load: the servos' mean torque share at the end of the frame (the PWM duty).
         self.leg_load = min(1.0, float(np.abs(self._force_view).sum()) / (12 * P.LEG_TORQUE))
         if up < P.FALLEN_UP_Z:
@@ -414,11 +376,9 @@ class MjRobot:
         # Held: the ball lies under the lowered head and touches the jaw, its cheeks or the head
         # (a touch can flicker for a frame while the ball stays in place: it stays held then).
         zone = (_GRAB_ZONE_X[0] <= lx <= _GRAB_ZONE_X[1] and abs(ly) <= _GRAB_ZONE_Y and bz < 0.07
-                and self.head_tilt < _HOLD_TILT and self.grab_ban_until <= self.frames)
+                and self.joint_tilt < _HOLD_TILT and self.grab_ban_until <= self.frames)
         if not zone:
             self.hold_joint = None
         elif self.hold_joint is None and self._touches_ball():
             self.hold_joint = HELD
             self.held_since = self.frames
-        self.eye = Eye(x, y, a, self.cam_x, self.cam_y, self.cam_z, pan, self.tilt, self.w + self.pan_rate,
-                       self.hold_joint is not None, self.team)

@@ -12,7 +12,8 @@ import math
 from skills.contract import FRAME_RATE as FRAME_RATE  # Hz, s: the robot contract's, read here as P.*
 from skills.contract import FRAME_TIME as FRAME_TIME
 
-from ..field2d import params as _F2
+from .. import ers7 as _ERS7
+from .. import field as _FIELD
 
 # ----- timing ----------------------------------------------------------------------------
 JOINT_FRAMES = 4  # joint-command periods per behaviour frame
@@ -79,12 +80,12 @@ JAW_REST = 0.6  # rad: the jaw is bent up this much from the head's underside, s
 # the grab posture it slopes like a ramp the incoming ball slides under (closed, it juts forward
 # like a snout; the infrared sensor sits above it)
 CHIN_PATCH = 0.0087  # m: half side of the ~3 cm^2 chin touch patch (seed 4.3.1.2)
-IR_RANGE = _F2.IR_RANGE  # m: the ERS-7 head's far infrared sensor
-IR_SD = _F2.IR_SD
+IR_RANGE = _ERS7.IR_RANGE  # m: the ERS-7 head's far infrared sensor
+IR_SD = _ERS7.IR_SD
 
 # ----- the ball and the field ------------------------------------------------------------------
-BALL_RADIUS = _F2.BALL_RADIUS  # m
-BALL_MASS = _F2.BALL_MASS  # kg
+BALL_RADIUS = _FIELD.BALL_RADIUS  # m
+BALL_MASS = _FIELD.BALL_MASS  # kg
 BALL_ROLLING = 0.0025  # m: rolling friction, about 0.4 m/s^2 of deceleration on carpet
 BALL_SLIDING = 0.5
 CARPET_FRICTION = 1.0  # paws on carpet

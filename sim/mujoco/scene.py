@@ -18,7 +18,7 @@ from typing import NamedTuple
 
 from skills.contract import RobotLimits
 
-from ..field2d.params import FieldSpec
+from ..field import FieldSpec
 from . import params as P
 from .gait import DEFAULT_WALK
 from .kinematics import leg_ik

@@ -1,9 +1,9 @@
 """Keepaway tasks on field2d: the referee's rules, the runner and the command line."""
 
 from sim.cli import main
-from sim.field2d import Field2D, KeepawayReferee
+from sim.field2d import Field2D
 from sim.field2d import params as P
-from sim.field2d.referee import HOLD_LIMIT
+from sim.referee import HOLD_LIMIT, KeepawayReferee
 from sim.runner import KEEPAWAY_REGION, build_world, load_player, play
 from sim.trace import read_trace
 from skills.contract import Command

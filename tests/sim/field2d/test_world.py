@@ -5,9 +5,10 @@ import math
 import pytest
 
 from sim.camera import Eye, see_ball
-from sim.field2d import Field2D, FieldSpec, GameReferee, KeepawayReferee
+from sim.field2d import Field2D, FieldSpec
 from sim.field2d import params as P
 from sim.noise import Noise
+from sim.referee import GameReferee, KeepawayReferee
 from skills.contract import Command
 
 from ..helpers import cmd

@@ -1,4 +1,4 @@
-"""Referees: the rules of a task, applied after every frame.
+"""Referees: the rules of a task, applied after every frame, on any simulator.
 
 - :class:`GameReferee`: a plain game. A goal when the ball crosses a goal line between
   the posts (then a kick-off reset); with ``walls=False`` a ball leaving the field is
@@ -21,7 +21,8 @@ from typing import Any, Optional, Protocol
 
 from skills.contract import FRAME_RATE, HOLD_LIMIT
 
-from . import params as P
+from .ers7 import BODY_LENGTH
+from .field import BALL_RADIUS, FieldSpec
 
 __all__ = [
     "CONTROL_DISTANCE", "CONTROL_FRAMES", "HOLD_LIMIT", "GameReferee", "KeepawayReferee", "RefereedRobot",
@@ -29,7 +30,7 @@ __all__ = [
 ]
 
 CONTROL_FRAMES = 4  # a taker controlling the ball this many frames running ends an episode (issue 3)
-CONTROL_DISTANCE = P.BODY_LENGTH / 2 + P.BALL_RADIUS + 0.03  # m from the body centre
+CONTROL_DISTANCE = BODY_LENGTH / 2 + BALL_RADIUS + 0.03  # m from the body centre
 REGRAB_BAN = 30  # frames after the referee took the ball before that robot may grab again
 
 
@@ -55,7 +56,7 @@ class RefereedWorld(Protocol):
     """
 
     @property
-    def spec(self) -> P.FieldSpec: ...
+    def spec(self) -> FieldSpec: ...
     @property
     def frame(self) -> int: ...
     @property
@@ -84,7 +85,7 @@ class GameReferee:
         x, y, _, _ = world.ball_state
         spec = world.spec
         half_l, half_w = spec.length / 2, spec.width / 2
-        if abs(x) > half_l + P.BALL_RADIUS and abs(y) < spec.goal_width / 2:
+        if abs(x) > half_l + BALL_RADIUS and abs(y) < spec.goal_width / 2:
             team = 0 if x > 0 else 1
             self.score[team] += 1
             self.goal_frames.append((world.frame, team))

@@ -1,0 +1,369 @@
+"""The simulator contract: a world, the robots in it and the frame loop, written once.
+
+A simulator is a subclass of :class:`World` whose robots are subclasses of
+:class:`SimulatedRobot`. Base classes, not Protocols alone, because most of the contract
+is *behaviour* that every simulator must share bit for bit: the controller loop (sense ->
+world model -> Brain -> command -> radio), the sensor readings through the camera model
+(``sim.camera``) and the localisation model (:func:`localisation`), the robot
+bookkeeping, the referee and the observers. As Protocols each simulator would copy them
+(MuJoCo did: 79 of its 242 lines were Field2D's). A simulator supplies only its physics,
+through the hooks below; referees (``sim.referee``), traces (``sim.trace``), the runner,
+live sessions and the conformance suite (``sim.conformance``) read nothing else.
+
+The frame (``step``), in this order, the same on every simulator:
+
+1. ``_prepare()``; ``frame`` += 1, ``time = frame * FRAME_TIME``, ``events`` emptied;
+2. every robot's eye is taken once (a robot's command moves only its own head, which no
+   other camera reads);
+3. for each robot in the order added: a robot with a controller (``skills.robot.Robot``)
+   gets ``sense(robot)`` and returns a Command, and its ``radio_out`` is sent; one
+   without takes the Command given to ``step`` (or None: freeze); the command is stored
+   in ``commands``, ``robot.kicked`` is cleared and ``robot.apply(command)`` called;
+4. ``_physics()``: the simulator's physics for one frame (``FRAME_TIME``), leaving the
+   robots' state and ``bx``, ``by`` as at the frame's end;
+5. the referee's ``after_frame(world)``, then each observer in ``observers``.
+
+World hooks a simulator implements: ``_new_robot``, ``_physics``, ``place_ball``,
+``ball_state``, ``_infrared``, ``physics_only``; optionally ``_prepare`` (called before
+every sense and step: MuJoCo compiles its scene on the first) and ``_settle`` (after
+``reset_positions``). Robot hooks: ``apply``, ``reset``, ``take_ball`` and, where the
+sensed value differs from the camera's, ``chin``, ``head_pan`` and ``head_tilt``.
+
+Everything random draws from generators seeded from ``seed`` in a fixed order (each
+robot's body noise, then its sensor noise, as robots are added), so the same seed gives
+the same run. Compiled by mypyc on a regular install (``setup.py``), with Python
+subclasses allowed.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any, ClassVar, Optional, Protocol
+
+from mypy_extensions import mypyc_attr
+
+from skills.contract import ERS7, FRAME_RATE, FRAME_TIME, Command, Pose, RobotLimits
+from skills.robot import Robot
+from skills.worldmodel import Sensors
+
+from . import ers7
+from .camera import Eye, FieldGeometry, goal_fill, see_ball, see_robots
+from .field import FieldSpec
+from .noise import Noise
+
+__all__ = ["Referee", "SimulatedRobot", "World", "approach", "localisation"]
+
+_DEFAULT_SPEC = FieldSpec()
+_KEEP = ers7.POSE_ERROR_KEEP
+_POSE_KICK_XY = ers7.POSE_SD_XY * math.sqrt(1 - _KEEP * _KEEP)  # keeps the error's sd stationary
+_POSE_KICK_THETA = ers7.POSE_SD_THETA * math.sqrt(1 - _KEEP * _KEEP)
+_POSE_SD_XY, _POSE_SD_THETA = ers7.POSE_SD_XY, ers7.POSE_SD_THETA
+# NamedTuples built in the frame loop: tuple.__new__(Cls, fields) makes the same tuple as
+# Cls(*fields) without the Python-level __new__ that namedtuple generates (all fields given).
+_new = tuple.__new__
+
+
+def localisation(x: float, y: float, a: float, error: list[float], normal: Callable[[], float]) -> Pose:
+    """The robot's own pose estimate for a true pose (x, y, a): truth plus a slowly drifting
+    error. ``error`` (x, y, theta) is updated in place, an AR(1) process that keeps
+    ``POSE_ERROR_KEEP`` of itself per frame with stationary sds ``POSE_SD_XY``/``POSE_SD_THETA``
+    (``sim.ers7``); ``normal`` draws standard normals. Every world senses through this model.
+    """
+    error[0] = ex = _KEEP * error[0] + normal() * _POSE_KICK_XY
+    error[1] = ey = _KEEP * error[1] + normal() * _POSE_KICK_XY
+    error[2] = et = _KEEP * error[2] + normal() * _POSE_KICK_THETA
+    return _new(Pose, (x + ex, y + ey, a + et, _POSE_SD_XY, _POSE_SD_THETA))
+
+
+def approach(value: float, target: float, step: float) -> float:
+    """``value`` moved toward ``target`` by at most ``step`` (a servo or a ramp, per tick)."""
+    if value < target:
+        value += step
+        return value if value < target else target
+    if value > target:
+        value -= step
+        return value if value > target else target
+    return target
+
+
+class Referee(Protocol):
+    """A task's rules (``sim.referee``): ``attach`` once, ``after_frame`` after every frame."""
+
+    def attach(self, world: Any) -> None: ...
+    def after_frame(self, world: Any) -> None: ...
+
+
+@mypyc_attr(allow_interpreted_subclasses=True)
+class SimulatedRobot:
+    """One simulated robot as referees, traces, the runner and the sensing read it.
+
+    Its state at the end of the last frame: pose ``x``, ``y``, ``a`` (and ``c``, ``s``, the
+    heading's cosine and sine), turn rate ``w``; the head camera at ``cam_x``, ``cam_y``,
+    ``cam_z`` looking ``pan``, ``tilt`` off the body, turning at ``pan_rate``; ``mouth``;
+    ``hold_joint`` not None while the ball is held under the chin; the running ``special``
+    action; ``kicked`` (name, strength, direction) when a kick fired this frame; ``frames``
+    since the last placement; the grab bookkeeping ``held_since``, ``grab_ban_until``; the
+    sensor values ``leg_load``, ``step_phase``, ``fallen``, ``odometry`` (forward, left,
+    turn walked this frame) and ``pose_error`` (the localisation error, see
+    :func:`localisation`). A subclass sets them from its physics.
+    """
+
+    __slots__ = (
+        "a", "c", "cam_x", "cam_y", "cam_z", "fallen", "frames", "grab_ban_until", "held_since", "hold_joint",
+        "indicators", "kicked", "leg_load", "limits", "mouth", "mouth_command", "number", "odometry", "pan",
+        "pan_rate", "pose_error", "rng", "s", "special", "step_phase", "team", "tilt", "w", "x", "y",
+    )
+
+    def __init__(self, number: int, team: int, limits: RobotLimits, rng: Noise) -> None:
+        self.number = number
+        self.team = team
+        self.limits = limits
+        self.rng = rng
+        self.x = self.y = self.a = 0.0
+        self.c, self.s = 1.0, 0.0
+        self.w = 0.0
+        self.cam_x = self.cam_y = 0.0
+        self.cam_z = ers7.CAMERA_HEIGHT  # m: the camera's height; a legged simulator updates it
+        self.pan = self.tilt = self.pan_rate = 0.0
+        self.mouth = self.mouth_command = 0.0
+        self.hold_joint: Any = None
+        self.special: Optional[str] = None
+        self.kicked: Optional[tuple[str, float, float]] = None
+        self.frames = 0
+        self.held_since = 0
+        self.grab_ban_until = 0
+        self.leg_load = 0.0
+        self.step_phase = 0.0
+        self.fallen = False
+        self.odometry = (0.0, 0.0, 0.0)
+        self.pose_error = [0.0, 0.0, 0.0]
+        self.indicators: dict[str, float] = {}
+
+    # ----- what every robot reads the same way ----------------------------------------------------
+    @property
+    def pose(self) -> tuple[float, float, float]:
+        """(x, y, theta) at the end of the last frame."""
+        return self.x, self.y, self.a
+
+    @property
+    def holding(self) -> bool:
+        return self.hold_joint is not None
+
+    @property
+    def hold_seconds(self) -> float:
+        """How long the ball has been under the chin this grab (0 if not held)."""
+        return (self.frames - self.held_since) / FRAME_RATE if self.hold_joint is not None else 0.0
+
+    @property
+    def eye(self) -> Eye:
+        """Its head camera now, as the camera model (``sim.camera``) reads it."""
+        return Eye(self.x, self.y, self.a, self.cam_x, self.cam_y, self.cam_z, self.pan, self.tilt,
+                   self.w + self.pan_rate, self.hold_joint is not None, self.team)
+
+    def to_local(self, x: float, y: float) -> tuple[float, float]:
+        """Field point -> robot frame (x forward, y left), by the last frame's pose."""
+        c, s = self.c, self.s
+        dx, dy = x - self.x, y - self.y
+        return c * dx + s * dy, -s * dx + c * dy
+
+    # ----- sensed values a simulator may measure differently -------------------------------------
+    @property
+    def chin(self) -> bool:
+        """The chin touch sensor."""
+        return False
+
+    @property
+    def head_pan(self) -> float:
+        """The pan angle the head's joint sensor reports (default: the camera's ``pan``)."""
+        return self.pan
+
+    @property
+    def head_tilt(self) -> float:
+        """The tilt angle the head's joint sensor reports (default: the camera's ``tilt``)."""
+        return self.tilt
+
+    # ----- hooks ----------------------------------------------------------------------------------
+    def apply(self, command: Optional[Command]) -> None:
+        """Take one frame's Command (None or empty: freeze: stop walking, hold head and mouth)."""
+        raise NotImplementedError(f"{type(self).__name__}.apply: a simulator's robot implements it")
+
+    def reset(self, pose: tuple[float, float, float]) -> None:
+        """Stand at ``pose`` (x, y, theta), still, head level, mouth closed, nothing held."""
+        raise NotImplementedError(f"{type(self).__name__}.reset: a simulator's robot implements it")
+
+    def take_ball(self, ball: Any, ban_frames: int) -> None:
+        """A referee takes the ball away; the robot cannot grab again for ``ban_frames``."""
+        raise NotImplementedError(f"{type(self).__name__}.take_ball: a simulator's robot implements it")
+
+
+@mypyc_attr(allow_interpreted_subclasses=True)
+class World:
+    """A soccer field with a ball and robots; ``add_robot`` then ``step`` once per behaviour frame.
+
+    Read by everyone: ``spec`` (the field), ``seed``, ``frame``, ``time`` (s), ``robots`` (in
+    the order added), ``controllers`` (robot number -> controller), ``commands`` (number ->
+    this frame's Command or None), ``radio``, ``referee``, ``events`` (this frame's, as
+    text), ``observers`` (called with the world after every frame), ``ball`` (the handle a
+    referee passes to ``take_ball``), ``ball_start`` (where ``reset_positions`` puts the
+    ball), ``ball_state`` and ``holder()``. ``sim_name`` is the registry's name for it.
+    """
+
+    sim_name: ClassVar[str] = ""
+
+    def __init__(self, spec: FieldSpec = _DEFAULT_SPEC, *, seed: int = 0, radio: Any = None,
+                 referee: Any = None) -> None:
+        self.spec = spec
+        self.seed = seed
+        self.rng = random.Random(seed)
+        self.frame = 0
+        self.time = 0.0
+        self.robots: list[SimulatedRobot] = []
+        self.controllers: dict[int, Robot] = {}
+        self.commands: dict[int, Optional[Command]] = {}
+        self.radio = radio
+        self.referee = referee
+        self.events: list[str] = []
+        self.observers: list[Callable[[Any], None]] = []
+        self.ball: Any = None
+        self.ball_start = (0.0, 0.0)
+        self.bx = self.by = 0.0  # ball position at the end of the last frame
+        self._start: dict[int, tuple[float, float, float]] = {}
+        self._sensor_rng: dict[int, Noise] = {}
+        self._geometry = FieldGeometry.of(spec)
+
+    # ----- robots --------------------------------------------------------------------------------
+    def add_robot(self, number: int, team: int, pose: Sequence[float], controller: Optional[Robot] = None,
+                  limits: RobotLimits = ERS7) -> SimulatedRobot:
+        """Place robot ``number`` of ``team`` at ``pose`` (x, y, theta); ``controller`` drives it if given."""
+        name = type(self).__name__
+        if any(r.number == number for r in self.robots):
+            raise ValueError(f"{name}: robot number {number} is already on the field")
+        if len(pose) != 3:
+            raise ValueError(f"{name}: robot {number}'s pose {pose!r} must be (x, y, theta)")
+        start = (float(pose[0]), float(pose[1]), float(pose[2]))
+        robot = self._new_robot(number, team, start, limits, Noise(self.rng.getrandbits(64)))
+        self.robots.append(robot)
+        self._start[number] = start
+        self._sensor_rng[number] = Noise(self.rng.getrandbits(64))
+        if controller is not None:
+            self.controllers[number] = controller
+        if self.radio is not None:
+            self.radio.join(number, team)
+        return robot
+
+    def robot(self, number: int) -> SimulatedRobot:
+        """The robot with ``number``; KeyError names the numbers there are."""
+        for r in self.robots:
+            if r.number == number:
+                return r
+        numbers = [r.number for r in self.robots]
+        raise KeyError(f"{type(self).__name__}: no robot number {number}; numbers are {numbers}")
+
+    def holder(self) -> Optional[SimulatedRobot]:
+        """The robot holding the ball, if any."""
+        for r in self.robots:
+            if r.hold_joint is not None:
+                return r
+        return None
+
+    def start_pose(self, number: int) -> tuple[float, float, float]:
+        """Where ``reset_positions`` puts robot ``number``."""
+        return self._start[number]
+
+    def reset_positions(self) -> None:
+        """Robots back to their start poses, ball to its start (a kick-off or an episode reset)."""
+        self._prepare()
+        for r in self.robots:
+            r.reset(self._start[r.number])
+        self.place_ball(*self.ball_start)
+        self._settle()
+
+    # ----- the frame -----------------------------------------------------------------------------
+    def sense(self, robot: SimulatedRobot) -> Sensors:
+        """This frame's raw sensor readings for ``robot``."""
+        self._prepare()
+        robots = self.robots
+        return self._sense(robot, robots.index(robot), [r.eye for r in robots])
+
+    def _sense(self, robot: SimulatedRobot, index: int, eyes: list[Eye]) -> Sensors:
+        """``sense`` for ``robot``, ``robots[index]``, given every robot's eye now."""
+        number = robot.number
+        rng = self._sensor_rng[number]
+        eye = eyes[index]
+        others = eyes[:index] + eyes[index + 1:]
+        pose = localisation(robot.x, robot.y, robot.a, robot.pose_error, rng.normal)
+        radio = self.radio.receive(number, self.frame) if self.radio is not None else ()
+        bx, by = self.bx, self.by
+        return _new(Sensors, (
+            self.frame, self.time, see_ball(eye, bx, by, rng),
+            see_robots(eye, others, rng) if others else (), robot.odometry, pose,
+            robot.head_pan, robot.head_tilt, robot.mouth, robot.chin,
+            self._infrared(robot, eye, others, rng),
+            robot.leg_load, robot.step_phase, robot.fallen, radio, robot.special,
+            goal_fill(eye, self._geometry),
+        ))
+
+    def step(self, commands: Optional[Mapping[int, Command]] = None) -> None:
+        """Run one behaviour frame: controllers think, commands apply, physics runs (see the module)."""
+        self._prepare()
+        self.frame = frame = self.frame + 1
+        self.time = frame * FRAME_TIME
+        self.events = []
+        radio = self.radio
+        given = commands or {}
+        controllers, issued, sense = self.controllers, self.commands, self._sense
+        robots = self.robots
+        eyes = [r.eye for r in robots] if controllers else []
+        for index, robot in enumerate(robots):
+            number = robot.number
+            controller = controllers.get(number)
+            if controller is not None:
+                command: Optional[Command] = controller.step(sense(robot, index, eyes))
+                if radio is not None:
+                    for payload, size in controller.radio_out:
+                        radio.send(number, payload, frame, size)
+            else:
+                command = given.get(number)
+            issued[number] = command
+            robot.kicked = None
+            robot.apply(command)
+        self._physics()
+        if self.referee is not None:
+            self.referee.after_frame(self)
+        for observer in self.observers:
+            observer(self)
+
+    # ----- hooks ---------------------------------------------------------------------------------
+    def _prepare(self) -> None:
+        """Called before every sense and step (and reset): nothing by default."""
+
+    def _settle(self) -> None:
+        """Called at the end of ``reset_positions``: nothing by default."""
+
+    def _new_robot(self, number: int, team: int, pose: tuple[float, float, float], limits: RobotLimits,
+                   rng: Noise) -> SimulatedRobot:
+        """A new robot body at ``pose``; ``rng`` is its own noise (walk slip, odometry, kicks)."""
+        raise NotImplementedError(f"{type(self).__name__}._new_robot: a simulator implements it")
+
+    def _physics(self) -> None:
+        """One frame of physics after every robot's ``apply``; update robots and ``bx``, ``by``."""
+        raise NotImplementedError(f"{type(self).__name__}._physics: a simulator implements it")
+
+    def _infrared(self, robot: SimulatedRobot, eye: Eye, others: list[Eye], rng: Noise) -> float:
+        """The head's infrared distance (m) now, noise included (``sim.camera.infrared_at`` models one)."""
+        raise NotImplementedError(f"{type(self).__name__}._infrared: a simulator implements it")
+
+    @property
+    def ball_state(self) -> tuple[float, float, float, float]:
+        """Ball (x, y, vx, vy) now."""
+        raise NotImplementedError(f"{type(self).__name__}.ball_state: a simulator implements it")
+
+    def place_ball(self, x: float, y: float, vx: float = 0.0, vy: float = 0.0) -> None:
+        """Put the ball at (x, y) moving at (vx, vy), releasing it if held."""
+        raise NotImplementedError(f"{type(self).__name__}.place_ball: a simulator implements it")
+
+    def physics_only(self, frames: int) -> None:
+        """Step just the physics for ``frames`` frames, as a baseline (no sensing, behaviour, referee)."""
+        raise NotImplementedError(f"{type(self).__name__}.physics_only: a simulator implements it")
