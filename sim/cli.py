@@ -1,4 +1,4 @@
-"""The ``actionkit`` command line: ``actionkit run PLAYER ...`` plays players on field2d or MuJoCo.
+"""The ``actionkit`` command line: ``actionkit run PLAYER ...`` plays players on any registered simulator.
 
 Whatever a user types, a mistake ends in one line on stderr that names the option or the
 file and says what to do, with a non-zero exit (2 for bad input) and no traceback. A
@@ -35,8 +35,9 @@ from skills.contract import FRAME_RATE
 from .fault import FailFastError, Fault, FaultLog, error_line
 from .field import FieldSpec
 from .radio import RadioConfig
+from .registry import simulator_names
 from .replay import write_replay
-from .runner import SIMS, TASKS, MatchResult, PlayerError, build_world, load_player, max_team_size, play
+from .runner import TASKS, MatchResult, PlayerError, build_world, load_player, max_team_size, play
 from .trace import TRACE_FORMAT, Trace, TraceError, read_trace, robot_events
 
 __all__ = ["format_factor", "main"]
@@ -551,7 +552,7 @@ def _session(args: argparse.Namespace, out: Console, err: Console) -> int:
         return 2
     try:
         session = Session(args.player, task=args.task, robots=counts[0], opponents=args.opponents,
-                          opponent_robots=counts[1], seed=args.seed, speed=args.speed)
+                          opponent_robots=counts[1], seed=args.seed, sim=args.sim, speed=args.speed)
     except (PlayerError, ValueError) as exc:
         _error(err, str(exc))
         return 2
@@ -562,7 +563,7 @@ def _session(args: argparse.Namespace, out: Console, err: Console) -> int:
         return 2
     out.print(f"[bold]{session.player.name}[/]: ", end="")
     out.print(session.player.doc or "(no docstring)", markup=False, highlight=False, soft_wrap=True)
-    out.print(f"session on field2d, task {args.task}, speed {args.speed}x; command channel "
+    out.print(f"session on {args.sim}, task {args.task}, speed {args.speed}x; command channel "
               f"127.0.0.1:{channel.port}; token (every command but status and help needs it): "
               f"[bold]{session.token}[/]", soft_wrap=True)
     try:
@@ -593,8 +594,9 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--replay", type=_html_output, help="also write the replay page (HTML) to this file")
     run.add_argument("--task", choices=sorted(TASKS), default="game",
                      help="a plain game, or keepaway (keepers = PLAYER, takers = --opponents)")
-    run.add_argument("--sim", choices=SIMS, default="field2d",
-                     help="field2d (fast 2D, default) or mujoco (full physics, legged robots)")
+    sims = simulator_names()
+    sim_help = "a registered simulator: " + ", ".join(sims) + " (default field2d)"
+    run.add_argument("--sim", choices=sims, default="field2d", help=sim_help)
     run.add_argument("--view", action="store_true",
                      help="with --sim mujoco: watch in MuJoCo's viewer at real time (needs a display)")
     run.add_argument("--fail-fast", action="store_true",
@@ -610,7 +612,7 @@ def _parser() -> argparse.ArgumentParser:
     report.add_argument("--chatter", type=_chatter, default=5, help="runs this short count as chattering")
     live = sub.add_parser("session", help="a live session: edit the player while it plays")
     live.add_argument("player", help="player module: a path or a dotted name")
-    live.add_argument("--sim", choices=["field2d"], default="field2d")
+    live.add_argument("--sim", choices=sims, default="field2d", help=sim_help)
     live.add_argument("--task", choices=sorted(TASKS), default="game")
     live.add_argument("--robots", type=_team, default=None,
                       help=f"robots of this player (default 1, at most {MAX_TEAM}; keepaway: from the task)")

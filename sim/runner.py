@@ -1,4 +1,4 @@
-"""Load player modules and play them on field2d: the engine behind ``actionkit run``.
+"""Load player modules and play them on any registered simulator: the engine behind ``actionkit run``.
 
 A player module is plain Python: its docstring describes it (printed when it loads) and
 it defines ``make_root(info: RobotInfo) -> Action``, called once per robot so robots
@@ -21,7 +21,7 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import ModuleType
-from typing import TYPE_CHECKING, Any, Literal, Optional, overload
+from typing import Any, Optional
 
 from actionkit import Action
 from skills.contract import FRAME_RATE
@@ -30,13 +30,12 @@ from skills.robot import Robot, RobotInfo
 from .ers7 import BODY_LENGTH
 from .fault import FaultGuard, FaultLog, error_line, fault_site, shown_file
 from .field import FieldSpec
-from .field2d import Field2D
 from .radio import Radio, RadioConfig
 from .referee import GameReferee, KeepawayReferee
+from .registry import SimulatorError
+from .registry import simulator as get_simulator
 from .trace import TraceWriter
-
-if TYPE_CHECKING:
-    from .mujoco import MujocoWorld
+from .world import World
 
 __all__ = [
     "SIMS", "MatchResult", "PlayerError", "PlayerModule", "build_world", "load_player", "max_team_size",
@@ -199,7 +198,7 @@ TASKS = {"game": None, "keepaway-2v1": (2, 1), "keepaway-3v2": (3, 2)}
 """Tasks for ``--task``: a plain game, or keepaway with (keepers, takers)."""
 
 SIMS = ("field2d", "mujoco")
-"""Simulators for ``--sim``: the fast 2D field, or MuJoCo full physics with legged robots."""
+"""The simulators this project ships; ``sim.registry.simulator_names()`` lists every registered one."""
 
 KEEPAWAY_REGION = 3.0  # m: the keepaway square. The standard benchmark's 20 m square for
 # RoboCup simulated players (about 1 m/s) shrinks with the ERS-7's speed (0.34 m/s) to
@@ -220,51 +219,6 @@ def keepaway_poses(keepers: int, takers: int, size: float) -> tuple[list[tuple[f
     return keeper_poses, taker_poses, (kx + 0.45, ky + 0.45)
 
 
-@overload
-def build_world(
-    team: PlayerModule,
-    robots: int = 1,
-    opponents: Optional[PlayerModule] = None,
-    opponent_count: int = 0,
-    *,
-    seed: int = 0,
-    spec: FieldSpec = FieldSpec(),
-    radio: RadioConfig = RadioConfig(),
-    task: str = "game",
-    sim: Literal["field2d"] = ...,
-) -> Field2D: ...
-
-
-@overload
-def build_world(
-    team: PlayerModule,
-    robots: int = 1,
-    opponents: Optional[PlayerModule] = None,
-    opponent_count: int = 0,
-    *,
-    seed: int = 0,
-    spec: FieldSpec = FieldSpec(),
-    radio: RadioConfig = RadioConfig(),
-    task: str = "game",
-    sim: Literal["mujoco"],
-) -> MujocoWorld: ...
-
-
-@overload
-def build_world(
-    team: PlayerModule,
-    robots: int = 1,
-    opponents: Optional[PlayerModule] = None,
-    opponent_count: int = 0,
-    *,
-    seed: int = 0,
-    spec: FieldSpec = FieldSpec(),
-    radio: RadioConfig = RadioConfig(),
-    task: str = "game",
-    sim: str,
-) -> Any: ...
-
-
 def build_world(
     team: PlayerModule,
     robots: int = 1,
@@ -276,24 +230,20 @@ def build_world(
     radio: RadioConfig = RadioConfig(),
     task: str = "game",
     sim: str = "field2d",
-) -> Any:
+) -> World:
     """A field with ``robots`` of ``team`` (team 0) and ``opponent_count`` of ``opponents``.
 
     For a keepaway task the counts come from the task and the opponents are the takers.
-    ``sim`` picks the simulator: ``field2d`` (a Field2D) or ``mujoco`` (a MujocoWorld with
-    the same interface).
+    ``sim`` names a registered simulator (``sim.registry``: field2d, mujoco, or one a
+    package adds); a ValueError names the ones there are.
     """
     if task not in TASKS:
         raise ValueError(f"task {task!r}: unknown; use one of {', '.join(TASKS)}")
-    if sim not in SIMS:
-        raise ValueError(f"sim {sim!r}: unknown; use one of {', '.join(SIMS)}")
-    world: Any
-    if sim == "mujoco":
-        from .mujoco import MujocoWorld  # imported on demand: field2d runs never load MuJoCo
-
-        world = MujocoWorld(spec, seed=seed, radio=Radio(radio, seed=seed + 1), referee=None)
-    else:
-        world = Field2D(spec, seed=seed, radio=Radio(radio, seed=seed + 1), referee=None)
+    try:
+        simulator = get_simulator(sim)
+    except SimulatorError as exc:
+        raise ValueError(str(exc)) from exc
+    world = simulator.world(spec, seed=seed, radio=Radio(radio, seed=seed + 1))
     referee: Any
     region = 0.0
     if task == "game":
@@ -331,7 +281,7 @@ def build_world(
 
 
 def play(
-    world: Any,
+    world: World,
     seconds: float,
     *,
     trace: Optional[str] = None,
@@ -392,7 +342,7 @@ def play(
                 progress(i, frames)
     finally:
         wall = time.perf_counter() - start
-        stats = []
+        stats: list[dict[str, Any]] = []
         for r, distance in zip(robots, walked, strict=True):
             c = world.controllers.get(r.number)
             stats.append({"number": r.number, "team": r.team, "name": c.name if c else "",

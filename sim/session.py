@@ -1,6 +1,7 @@
-"""Live player sessions (seed 001, chapter 5): play on field2d while editing the player.
+"""Live player sessions (seed 001, chapter 5): play on any simulator while editing the player.
 
-A :class:`Session` plays a task with robots driven by a player module and, between frames:
+A :class:`Session` plays a task on a registered simulator (``sim``: field2d by default,
+MuJoCo, ...) with robots driven by a player module and, between frames:
 
 - reloads the player and the project modules it imports when their files change, after
   checking them (``actionkit.reload``); running actions keep their state, actions that opt
@@ -274,6 +275,7 @@ class Session:
         opponents: Optional[str] = None,
         opponent_robots: int = 1,
         seed: int = 0,
+        sim: str = "field2d",
         speed: float = 1.0,
         radio: RadioConfig = RadioConfig(),
         token: Optional[str] = None,
@@ -291,15 +293,17 @@ class Session:
             load_player("players.takers", role="takers") if task != "game" else None)
         self.world = build_world(self.player, robots, self.opponents,
                                  opponent_robots if self.opponents else 0,
-                                 seed=seed, radio=radio, task=task)
+                                 seed=seed, radio=radio, task=task, sim=sim)
+        self.sim = sim
         self.task = task
         self.speed = speed
         self.token = token or secrets.token_hex(8)
         self.safe: dict[int, SafeRobot] = {}
         for number, controller in list(self.world.controllers.items()):
+            assert isinstance(controller, Robot)  # build_world's controllers
             wrapped = SafeRobot(controller, self)
             self.safe[number] = wrapped
-            self.world.controllers[number] = wrapped  # type: ignore[assignment]
+            self.world.controllers[number] = wrapped
         self.player_folder = self.player.folder
         folders = {self.player_folder, os.getcwd()}
         self.watcher = ModuleWatcher(self.player.module, folders)

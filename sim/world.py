@@ -45,7 +45,6 @@ from typing import Any, ClassVar, Optional, Protocol
 from mypy_extensions import mypyc_attr
 
 from skills.contract import ERS7, FRAME_RATE, FRAME_TIME, Command, Pose, RobotLimits
-from skills.robot import Robot
 from skills.worldmodel import Sensors
 
 from . import ers7
@@ -53,7 +52,7 @@ from .camera import Eye, FieldGeometry, goal_fill, see_ball, see_robots
 from .field import FieldSpec
 from .noise import Noise
 
-__all__ = ["Referee", "SimulatedRobot", "World", "approach", "localisation"]
+__all__ = ["Controller", "Referee", "SimulatedRobot", "World", "approach", "localisation"]
 
 _DEFAULT_SPEC = FieldSpec()
 _KEEP = ers7.POSE_ERROR_KEEP
@@ -86,6 +85,22 @@ def approach(value: float, target: float, step: float) -> float:
         value -= step
         return value if value > target else target
     return target
+
+
+class Controller(Protocol):
+    """What drives a robot: ``skills.robot.Robot`` or a wrapper of one (``sim.fault.FaultGuard``,
+    a session's ``SafeRobot``). ``step`` turns this frame's Sensors into a Command; then
+    ``radio_out`` holds the (payload, size) messages to send; ``brain`` and ``name`` are
+    read by traces and results; ``close`` ends its runs."""
+
+    @property
+    def brain(self) -> Any: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def radio_out(self) -> Sequence[tuple[Any, int]]: ...
+    def step(self, sensors: Sensors) -> Command: ...
+    def close(self) -> None: ...
 
 
 class Referee(Protocol):
@@ -220,7 +235,7 @@ class World:
         self.frame = 0
         self.time = 0.0
         self.robots: list[SimulatedRobot] = []
-        self.controllers: dict[int, Robot] = {}
+        self.controllers: dict[int, Controller] = {}
         self.commands: dict[int, Optional[Command]] = {}
         self.radio = radio
         self.referee = referee
@@ -234,8 +249,8 @@ class World:
         self._geometry = FieldGeometry.of(spec)
 
     # ----- robots --------------------------------------------------------------------------------
-    def add_robot(self, number: int, team: int, pose: Sequence[float], controller: Optional[Robot] = None,
-                  limits: RobotLimits = ERS7) -> SimulatedRobot:
+    def add_robot(self, number: int, team: int, pose: Sequence[float],
+                  controller: Optional[Controller] = None, limits: RobotLimits = ERS7) -> SimulatedRobot:
         """Place robot ``number`` of ``team`` at ``pose`` (x, y, theta); ``controller`` drives it if given."""
         name = type(self).__name__
         if any(r.number == number for r in self.robots):

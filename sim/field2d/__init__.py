@@ -19,12 +19,13 @@ from importlib import import_module
 from typing import TYPE_CHECKING, Any
 
 from ..field import FieldSpec
+from ..registry import Simulator
 
 if TYPE_CHECKING:
     from .body import SimRobot
     from .world import Field2D
 
-__all__ = ["Field2D", "FieldSpec", "SimRobot"]
+__all__ = ["SIMULATOR", "Field2D", "FieldSpec", "SimRobot"]
 
 _HOMES = {"Field2D": ".world", "SimRobot": ".body"}
 
@@ -36,3 +37,13 @@ def __getattr__(name: str) -> Any:
     value = getattr(import_module(home, __name__), name)
     globals()[name] = value
     return value
+
+
+def _make_world(spec: FieldSpec, *, seed: int = 0, radio: Any = None) -> Field2D:
+    from .world import Field2D
+
+    return Field2D(spec, seed=seed, radio=radio)
+
+
+SIMULATOR = Simulator("field2d", "fast 2D pymunk field, ERS-7-sized robots (default)", _make_world)
+"""field2d's entry in the simulator registry (``sim.registry``)."""

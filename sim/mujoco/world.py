@@ -14,12 +14,11 @@ from collections.abc import Sequence
 from typing import Any, ClassVar, Optional
 
 from skills.contract import ERS7, RobotLimits
-from skills.robot import Robot
 
 from ..camera import Eye
 from ..field import FieldSpec
 from ..noise import Noise
-from ..world import SimulatedRobot, World
+from ..world import Controller, SimulatedRobot, World
 from . import params as P
 from ._mujoco import mujoco
 from .body import MjRobot
@@ -73,8 +72,8 @@ class MujocoWorld(World):
             referee.attach(self)
 
     # ----- construction ----------------------------------------------------------------------
-    def add_robot(self, number: int, team: int, pose: Sequence[float], controller: Optional[Robot] = None,
-                  limits: RobotLimits = ERS7) -> SimulatedRobot:
+    def add_robot(self, number: int, team: int, pose: Sequence[float],
+                  controller: Optional[Controller] = None, limits: RobotLimits = ERS7) -> SimulatedRobot:
         """Place robot ``number`` of ``team`` at ``pose``; ``controller`` drives it if given."""
         if self.model is not None:
             raise WorldBuiltError(f"MujocoWorld: robot {number} added after the scene was compiled; "

@@ -550,3 +550,28 @@ def test_sys_exit_in_a_behaviour_freezes_that_robot_and_the_session_goes_on(live
     assert "SystemExit: bye in Walker.decideNextAction() at <exec>:1" in fault, fault
     frame = send(port, {"cmd": "status"})["frame"]
     wait_for(lambda: send(port, {"cmd": "status"})["frame"] > frame + 3)  # the loop did not end
+
+
+def test_a_session_on_mujoco_reloads_an_edit_keeping_the_state_and_obeys_pause(player_path):
+    session = Session(str(player_path), seed=1, speed=4.0, sim="mujoco")
+    assert type(session.world).sim_name == "mujoco"
+    channel = CommandChannel(session).start()
+    thread = threading.Thread(target=session.run, daemon=True)
+    thread.start()
+    port, token = channel.port, session.token
+    try:
+        wait_for(lambda: ask(port, token, "root.counter") > 10, timeout=10.0)
+        before = ask(port, token, "root.counter")
+        write(player_path, player(version=2))
+        took = wait_for(lambda: ask(port, token, "root.version") == 2, timeout=2.0)
+        print(f"MuJoCo session: edit to new code in {took * 1000:.0f} ms")
+        assert ask(port, token, "root.counter") >= before  # the run went on
+        cmd(port, session, cmd="pause", level="legs", robot=1)
+        frame = send(port, {"cmd": "status"})["frame"]
+        wait_for(lambda: send(port, {"cmd": "status"})["frame"] > frame + 3, timeout=5.0)
+        command = session.world.commands[1]
+        assert not command.commanded_walk and command.pan == 0.5  # legs stop, the head still moves
+    finally:
+        send(port, {"cmd": "quit", "token": token})
+        thread.join(5)
+        channel.close()
