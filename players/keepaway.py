@@ -7,7 +7,7 @@ Roles switch by a token that is re-sent until acknowledged, so radio loss cannot
 """
 
 from actionkit import Action
-from skills.keepaway.roles import Keeper
+from skills.keepaway.keeper import Keeper
 from skills.robot import RobotInfo
 
 

@@ -12,6 +12,7 @@ from ..chase import look_at_ball
 from ..contract import Percept, RobotLimits, RobotSeen
 from ..grab import ball_under_chin
 from ..holdturn import hold_ball
+from ..kick import HELD_BALL_AHEAD
 from ..positioning import wrap_angle
 from ..skill import Skill
 from .positioning import INSET
@@ -22,11 +23,13 @@ __all__ = [
     "GoTo",
     "HoldSense",
     "ball_point",
+    "held_ball_point",
     "nearest_opponent",
     "taker_estimates",
     "nearest_to_ball",
     "known_teammates",
     "lane_angle",
+    "taker_points",
 ]
 
 KNOWN = 0.15  # confidence above which a robot in the world model is used
@@ -74,8 +77,19 @@ class HoldSense:
         return stopped and percept.mouth > MOUTH_ON_BALL and ball_under_chin(percept)
 
 
+def taker_points(percept: Percept, count: int) -> list[tuple[float, float]]:
+    """Field points of :func:`taker_estimates`, for lane checks."""
+    return [(o.x, o.y) for o in taker_estimates(percept, count)]
+
+
 def ball_point(percept: Percept) -> tuple[float, float]:
     return percept.ball.field_x, percept.ball.field_y
+
+
+def held_ball_point(percept: Percept) -> tuple[float, float]:
+    """Where the ball is while this robot holds it: ``HELD_BALL_AHEAD`` ahead of its pose."""
+    pose = percept.pose
+    return pose.x + HELD_BALL_AHEAD * math.cos(pose.theta), pose.y + HELD_BALL_AHEAD * math.sin(pose.theta)
 
 
 def known_teammates(percept: Percept) -> list[RobotSeen]:

@@ -1,0 +1,140 @@
+"""The keepaway supporter (seed 001, 4.2.2, 4.4.2-4.4.4): get open, watch, expect passes.
+
+A supporter stands where the seed's positioning says (right triangle, marking, hanging
+back, corners) against one taker; against two, right-triangle spots and rings around the
+ball checked for a lane clear of both takers as they will be in 1 s (``open_position``),
+head alternating between ball and opponent, mouth shut. On an "expect" message it runs to
+where the pass should land and, once the ball is seen, traps it (ExpectBallFromTeammate,
+4.4.3: ``PASS_DISTANCE`` ahead of the passer, 2 s).
+
+The tuned values are :data:`SUPPORTER` (:class:`SupporterParams`), read when used, so a hot
+reload of an edited value takes effect at once.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Optional
+
+from actionkit import Decision
+
+from ..chase import look_at_ball
+from ..contract import FRAME_RATE
+from ..holdturn import hold_ball
+from ..positioning import wrap_angle
+from ..skill import Skill
+from .common import GoTo, ball_point, known_teammates, nearest_to_ball, taker_estimates
+from .positioning import PASS_DISTANCE, open_position, support_position
+from .receive import ROLLING, TrapBall, ball_velocity
+
+if TYPE_CHECKING:
+    from .keeper import Keeper
+
+__all__ = ["SUPPORTER", "ExpectBallFromTeammate", "Supporter", "SupporterParams"]
+
+
+@dataclass(frozen=True)
+class SupporterParams:
+    """How a supporter moves, looks and waits for a pass (:class:`Supporter`)."""
+
+    expect_time: int = round(2.0 * FRAME_RATE)  # frames (2 s, seed 4.4.3) before giving up on an
+    # expected pass
+    run_beyond: float = 0.6  # m: a supporter farther than this from its spot walks there nose first
+    look_opponent_every: int = 45  # frames: the supporter glances at the opponent this often ...
+    look_opponent_for: int = 12  # ... for this many frames
+
+
+SUPPORTER = SupporterParams()
+
+
+class ExpectBallFromTeammate(Skill):
+    """Run to where a pass should land (4.4.3); once the ball is seen, meet it (TrapBall).
+
+    DONE after 2 s (``expect_time``): by then the token has come, or the pass went elsewhere.
+    """
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.go = GoTo("ToLanding")
+        self.trap = TrapBall()
+        self.subState = self.go
+        self.landing = (0.0, 0.0)
+
+    def beginAction(self) -> None:
+        self.subState = self.go
+
+    def decideNextAction(self) -> Decision:
+        percept = self.frame.percept
+        if self.counter > SUPPORTER.expect_time:
+            return self.outState
+        if percept.ball.seen and self.counter > 3:
+            if math.hypot(*ball_velocity(percept)) < ROLLING and not nearest_to_ball(percept):
+                return self.outState  # the ball is at rest nearer a teammate: the pass went to it
+            self.subState = self.trap  # "pre-attacking": the ball is on its way
+        if self.subState is self.trap:
+            self.runSubState()
+            return None
+        self.go.target = self.landing
+        self.runSubState()
+        if not percept.ball.seen:  # sweep the head toward where the ball comes from
+            self.frame.command.head(0.6 * math.sin(self.counter / 4), -0.35)
+        return None
+
+
+class Supporter(Skill):
+    """Position to receive (4.4.2), track ball and opponent, expect passes (4.4.3)."""
+
+    def __init__(self, keeper: Keeper) -> None:
+        super().__init__()
+        self.keeper = keeper
+        self.position = GoTo("SmartSupporter", face_target_beyond=SUPPORTER.run_beyond)
+        self.expect = ExpectBallFromTeammate()
+        self.expecting = False
+        self.spot: Optional[tuple[float, float]] = None  # the open spot chosen last frame
+
+    def expect_pass(self, x: float, y: float, heading: float) -> None:
+        self.expect.landing = (x + PASS_DISTANCE * math.cos(heading), y + PASS_DISTANCE * math.sin(heading))
+        self.expecting = True
+        self.subState = self.expect
+
+    def decideNextAction(self) -> Decision:
+        percept = self.frame.percept
+        command = self.frame.command
+        if self.keeper.holding:  # took the ball before the token came: keep it, the token follows
+            hold_ball(command)
+            command.walk(0.0, 0.0, 0.0)
+            return None
+        if self.expecting:
+            if self.runSubState() is None:
+                return None
+            self.expecting = False
+        ball = ball_point(percept)
+        estimates = taker_estimates(percept, self.keeper.taker_count)
+        opponent = min(estimates, key=lambda o: math.hypot(o.x - ball[0], o.y - ball[1]), default=None)
+        me = (percept.pose.x, percept.pose.y)
+        side = self.keeper.side()
+        takers = [(o.x, o.y) for o in estimates]
+        if self.keeper.taker_count < 2 or not takers:
+            # One taker (2 v 1), or none known: the seed's positioning as it stands.
+            self.spot = None
+            self.position.target = support_position(ball, (opponent.x, opponent.y) if opponent else None,
+                                                    self.keeper.region, me, side)
+        else:
+            # Two takers (3 v 2): right-triangle spots checked for a lane clear of both as they
+            # come at the ball (marking a far taker, the seed's choice, kept lanes shut: 10 seeds
+            # x 300 s, 11.4 -> 11.9 s without it; judging lanes against the coming takers: 12.8 s).
+            mates = [(t.x, t.y) for t in known_teammates(percept)
+                     if math.hypot(t.x - ball[0], t.y - ball[1]) > 0.5]  # the other supporters
+            self.spot = open_position(ball, takers, me, mates, self.keeper.region, self.spot, side,
+                                      facing=self.keeper.last_passer)
+            self.position.target = self.spot
+        self.subState = self.position
+        self.runSubState()
+        command.mouth(0.0)  # a supporter's open mouth would grab a ball it walks into
+        phase = self.counter % SUPPORTER.look_opponent_every
+        if opponent is not None and phase < SUPPORTER.look_opponent_for:
+            command.head(wrap_angle(opponent.heading), -0.25)  # glance at the opponent
+        elif percept.ball.confidence > 0.3:
+            look_at_ball(command, percept)  # HelpTrackingBall (4.4.4)
+        return None
