@@ -35,15 +35,14 @@ from skills.contract import FRAME_RATE
 from .fault import FailFastError, Fault, FaultLog, error_line
 from .field import FieldSpec
 from .radio import RadioConfig
-from .registry import simulator_names
+from .registry import simulator_names, task, task_names
 from .replay import write_replay
-from .runner import TASKS, MatchResult, PlayerError, build_world, load_player, max_team_size, play
+from .runner import MatchResult, PlayerError, build_world, load_player, max_team_size, play
 from .trace import TRACE_FORMAT, Trace, TraceError, read_trace, robot_events
 
 __all__ = ["format_factor", "main"]
 
 PROGRESS_AFTER = 0.5  # s of wall time after which a run shows its progress bar (on a terminal)
-DEFAULT_TAKERS = "players.takers"  # the hand-coded takers of skills.keepaway.baselines
 EVENTS_SHOWN = 10  # events listed after a run unless --events says otherwise
 MAX_TEAM = max_team_size(FieldSpec())  # robots per team on the default field (7)
 MAX_RADIO_DELAY = 300  # frames (10 s): a longer delay is no radio at all
@@ -270,7 +269,7 @@ def _summary(args: argparse.Namespace, result: MatchResult, out: Console) -> Non
             cells.append(str(r["faults"]))
         table.add_row(*map(escape, cells), escape(r["path"]))
     out.print(table)
-    if args.task == "game":
+    if not result.episodic:
         _line(out, f"score {result.score[0]} : {result.score[1]}")
     else:
         mean, half, n = result.episode_stats()
@@ -294,8 +293,9 @@ def _summary(args: argparse.Namespace, result: MatchResult, out: Console) -> Non
 def _counts(args: argparse.Namespace, err: Console) -> Optional[tuple[int, int]]:
     """(robots, opponent robots) from the options (default 1 each), or None after one error line:
     a keepaway task fixes both counts."""
-    if args.task != "game":
-        keepers, takers = TASKS[args.task]  # type: ignore[misc]
+    sizes = task(args.task).sizes
+    if sizes is not None:
+        keepers, takers = sizes
         for option, given, count in (("--robots", args.robots, keepers),
                                      ("--opponent-robots", args.opponent_robots, takers)):
             if given is not None and given != count:
@@ -362,8 +362,9 @@ def _run(args: argparse.Namespace, out: Console, err: Console) -> int:
         out.print(f"[bold]{player.name}[/]: ", end="")
         out.print(player.doc or "(no docstring)", markup=False, highlight=False, soft_wrap=True)
     radio = RadioConfig(delay=args.radio_delay, loss=args.radio_loss)
-    if args.task != "game" and opponents is None:
-        opponents = load_player(DEFAULT_TAKERS, role="takers")
+    default_opponents = task(args.task).opponents
+    if default_opponents and opponents is None:
+        opponents = load_player(default_opponents, role="opponents")
     robots, opponent_robots = counts
     try:
         world = build_world(team, robots, opponents, opponent_robots if opponents else 0,
@@ -592,7 +593,7 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--radio-loss", type=_probability, default=0.05,
                      help="radio loss probability (default 0.05)")
     run.add_argument("--replay", type=_html_output, help="also write the replay page (HTML) to this file")
-    run.add_argument("--task", choices=sorted(TASKS), default="game",
+    run.add_argument("--task", choices=task_names(), default="game",
                      help="a plain game, or keepaway (keepers = PLAYER, takers = --opponents)")
     sims = simulator_names()
     sim_help = "a registered simulator: " + ", ".join(sims) + " (default field2d)"
@@ -613,7 +614,7 @@ def _parser() -> argparse.ArgumentParser:
     live = sub.add_parser("session", help="a live session: edit the player while it plays")
     live.add_argument("player", help="player module: a path or a dotted name")
     live.add_argument("--sim", choices=sims, default="field2d", help=sim_help)
-    live.add_argument("--task", choices=sorted(TASKS), default="game")
+    live.add_argument("--task", choices=task_names(), default="game")
     live.add_argument("--robots", type=_team, default=None,
                       help=f"robots of this player (default 1, at most {MAX_TEAM}; keepaway: from the task)")
     live.add_argument("--opponents", help="player module for the other team (takers for keepaway)")

@@ -1,4 +1,4 @@
-"""The simulator registry: every simulator ``actionkit run --sim NAME`` and sessions can use.
+"""The registry of simulators and tasks: what ``actionkit run --sim NAME --task NAME`` can use.
 
 A simulator is registered as a :class:`Simulator` value under the entry-point group
 ``actionkit.simulators`` (``ENTRY_POINT_GROUP``), so an installed third-party package
@@ -8,9 +8,10 @@ adds one with a line in its ``pyproject.toml``::
     mysim = "mypackage.mysim:SIMULATOR"
 
 This project registers ``field2d`` and ``mujoco`` the same way. :func:`register` adds one
-for this process only (a notebook, a test). Names are listed without importing the
-simulators (``simulator_names``); a simulator's module is imported when it is first asked
-for by name (``simulator``), so a field2d run never loads MuJoCo.
+for this process only (a notebook, a test). Tasks (``sim.task.Task``) work alike, under
+``actionkit.tasks`` (``TASK_ENTRY_POINT_GROUP``) and :func:`register_task`. Names are
+listed without importing anything (``simulator_names``); a simulator's module is imported
+when it is first asked for by name (``simulator``), so a field2d run never loads MuJoCo.
 """
 
 from __future__ import annotations
@@ -22,18 +23,25 @@ from importlib.metadata import entry_points
 from typing import Any
 
 from .field import FieldSpec
+from .task import Task
 from .world import World
 
-__all__ = ["ENTRY_POINT_GROUP", "Simulator", "SimulatorError", "register", "simulator", "simulator_names"]
+__all__ = [
+    "ENTRY_POINT_GROUP", "TASK_ENTRY_POINT_GROUP", "Simulator", "SimulatorError", "register", "register_task",
+    "simulator", "simulator_names", "task", "task_names",
+]
 
 ENTRY_POINT_GROUP = "actionkit.simulators"
+TASK_ENTRY_POINT_GROUP = "actionkit.tasks"
+# The built-ins' entry points, also used when this project runs from a checkout without
+# installed metadata:
 _BUILT_IN = {"field2d": "sim.field2d:SIMULATOR", "mujoco": "sim.mujoco:SIMULATOR"}
-# (the built-ins' entry points, also used when this project runs from a checkout without
-# installed metadata)
+_BUILT_IN_TASKS = {"game": "sim.task:GAME", "keepaway-2v1": "sim.task:KEEPAWAY_2V1",
+                   "keepaway-3v2": "sim.task:KEEPAWAY_3V2"}
 
 
 class SimulatorError(LookupError):
-    """No simulator by that name, or a registered one that does not load."""
+    """No simulator (or task) by that name, or a registered one that does not load."""
 
 
 @dataclass(frozen=True)
@@ -58,43 +66,79 @@ class Simulator:
         return world
 
 
-_registered: dict[str, Simulator] = {}
+class _Group:
+    """One kind of plug-in: an entry-point group, the built-ins, the in-process registrations."""
+
+    def __init__(self, what: str, group: str, kind: type, built_in: dict[str, str]) -> None:
+        self.what, self.group, self.kind, self.built_in = what, group, kind, built_in
+        self.registered: dict[str, Any] = {}
+
+    def register(self, value: Any) -> None:
+        if not isinstance(value, self.kind):
+            raise TypeError(f"register: {value!r} is not a {self.kind.__module__}.{self.kind.__name__}")
+        name: str = getattr(value, "name")  # noqa: B009 (Simulator.name or Task.name)
+        self.registered[name] = value
+
+    def _entry_points(self) -> dict[str, str]:
+        found = dict(self.built_in)
+        for ep in entry_points(group=self.group):
+            found[ep.name] = ep.value
+        return found
+
+    def names(self, first: str) -> list[str]:
+        names = set(self._entry_points()) | set(self.registered)
+        return sorted(names, key=lambda n: (n != first, n))
+
+    def get(self, name: str, first: str) -> Any:
+        if name in self.registered:
+            return self.registered[name]
+        target = self._entry_points().get(name)
+        if target is None:
+            raise SimulatorError(f"{self.what} {name!r}: unknown; use one of {', '.join(self.names(first))} "
+                                 f"(a package adds one under the entry-point group {self.group!r})")
+        module_name, _, attribute = target.partition(":")
+        try:
+            value = getattr(import_module(module_name), attribute)
+        except (ImportError, AttributeError) as exc:
+            raise SimulatorError(f"{self.what} {name!r}: its entry point {target!r} does not load "
+                                 f"({exc})") from exc
+        if not isinstance(value, self.kind):
+            raise SimulatorError(f"{self.what} {name!r}: its entry point {target!r} is "
+                                 f"{type(value).__name__}, not a {self.kind.__name__}")
+        return value
+
+
+_SIMULATORS = _Group("sim", ENTRY_POINT_GROUP, Simulator, _BUILT_IN)
+_TASKS = _Group("task", TASK_ENTRY_POINT_GROUP, Task, _BUILT_IN_TASKS)
 
 
 def register(sim: Simulator) -> None:
     """Make ``sim`` available by name in this process (replacing one of that name)."""
-    if not isinstance(sim, Simulator):
-        raise TypeError(f"register: {sim!r} is not a sim.registry.Simulator")
-    _registered[sim.name] = sim
-
-
-def _entry_points() -> dict[str, str]:
-    found = dict(_BUILT_IN)
-    for ep in entry_points(group=ENTRY_POINT_GROUP):
-        found[ep.name] = ep.value
-    return found
+    _SIMULATORS.register(sim)
 
 
 def simulator_names() -> list[str]:
     """Every simulator's name: installed entry points and :func:`register`'s, sorted (field2d first)."""
-    names = set(_entry_points()) | set(_registered)
-    return sorted(names, key=lambda n: (n != "field2d", n))
+    return _SIMULATORS.names("field2d")
 
 
 def simulator(name: str) -> Simulator:
     """The simulator called ``name``; SimulatorError lists the names there are."""
-    if name in _registered:
-        return _registered[name]
-    target = _entry_points().get(name)
-    if target is None:
-        raise SimulatorError(f"sim {name!r}: unknown; use one of {', '.join(simulator_names())} "
-                             f"(a package adds one under the entry-point group {ENTRY_POINT_GROUP!r})")
-    module_name, _, attribute = target.partition(":")
-    try:
-        value = getattr(import_module(module_name), attribute)
-    except (ImportError, AttributeError) as exc:
-        raise SimulatorError(f"sim {name!r}: its entry point {target!r} does not load ({exc})") from exc
-    if not isinstance(value, Simulator):
-        raise SimulatorError(f"sim {name!r}: its entry point {target!r} is {type(value).__name__}, "
-                             "not a sim.registry.Simulator")
+    value: Simulator = _SIMULATORS.get(name, "field2d")
+    return value
+
+
+def register_task(task: Task) -> None:
+    """Make ``task`` available by name in this process (replacing one of that name)."""
+    _TASKS.register(task)
+
+
+def task_names() -> list[str]:
+    """Every task's name (game first)."""
+    return _TASKS.names("game")
+
+
+def task(name: str) -> Task:
+    """The task called ``name``; SimulatorError (a LookupError) lists the names there are."""
+    value: Task = _TASKS.get(name, "game")
     return value

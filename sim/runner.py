@@ -27,19 +27,19 @@ from actionkit import Action
 from skills.contract import FRAME_RATE
 from skills.robot import Robot, RobotInfo
 
-from .ers7 import BODY_LENGTH
 from .fault import FaultGuard, FaultLog, error_line, fault_site, shown_file
 from .field import FieldSpec
 from .radio import Radio, RadioConfig
-from .referee import GameReferee, KeepawayReferee
 from .registry import SimulatorError
 from .registry import simulator as get_simulator
+from .registry import task as get_task
+from .task import KEEPAWAY_REGION, keepaway_poses, max_team_size, start_poses
 from .trace import TraceWriter
 from .world import World
 
 __all__ = [
-    "SIMS", "MatchResult", "PlayerError", "PlayerModule", "build_world", "load_player", "max_team_size",
-    "play", "start_poses",
+    "KEEPAWAY_REGION", "MatchResult", "PlayerError", "PlayerModule", "build_world", "keepaway_poses",
+    "load_player", "max_team_size", "play", "start_poses",
 ]
 
 
@@ -109,17 +109,6 @@ def load_player(spec: str, role: str = "player") -> PlayerModule:
     return PlayerModule(label, (module.__doc__ or "").strip(), make_root, module)
 
 
-def start_poses(team: int, n: int, spec: FieldSpec) -> list[tuple[float, float, float]]:
-    """Kick-off poses: team 0 in its own half facing +x, team 1 mirrored."""
-    side = -1.0 if team == 0 else 1.0
-    poses = []
-    for i in range(n):
-        x = side * (spec.length / 2 - 0.4) if i == 0 else side * (0.6 + 0.5 * ((i - 1) // 2))
-        y = 0.0 if i == 0 else (0.6 if i % 2 else -0.6) * (1 + (i - 1) // 2) * 0.8
-        poses.append((x, y, 0.0 if team == 0 else math.pi))
-    return poses
-
-
 @dataclass
 class MatchResult:
     """What a run did: frames, wall time, score, per-robot stats."""
@@ -131,6 +120,7 @@ class MatchResult:
     robots: list[dict[str, Any]] = field(default_factory=list)
     events: list[tuple[int, str]] = field(default_factory=list)
     episodes: list[float] = field(default_factory=list)  # keepaway episode durations (s)
+    episodic: bool = False  # the task's referee counts episodes (keepaway) rather than goals
     faults: FaultLog = field(default_factory=FaultLog)  # exceptions in behaviours, per robot
     interrupted: bool = False  # stopped early (Ctrl-C): ``frames`` were played
 
@@ -155,24 +145,6 @@ def mean_ci(values: list[float]) -> tuple[float, float, int]:
     return mean, 1.96 * sd / math.sqrt(n), n
 
 
-def max_team_size(spec: FieldSpec) -> int:
-    """Robots a team may field on ``spec``: as many as the kick-off formation fits inside the walls.
-
-    On the 2004 legged-league field (5.4 x 3.6 m) that is 7 (a keeper and three rows of
-    two); the league itself played 4 a side.
-    """
-    half_l, half_w = spec.length / 2 - BODY_LENGTH / 2, spec.width / 2 - BODY_LENGTH / 2
-    n = 0
-    for x, y, _ in start_poses(0, MAX_FORMATION, spec):
-        if abs(x) > half_l or abs(y) > half_w:
-            break
-        n += 1
-    return n
-
-
-MAX_FORMATION = 64  # kick-off poses looked at by max_team_size
-
-
 def _make(player: PlayerModule, info: RobotInfo) -> Action:
     try:
         root = player.make_root(info)
@@ -194,31 +166,6 @@ def _make(player: PlayerModule, info: RobotInfo) -> Action:
     return root
 
 
-TASKS = {"game": None, "keepaway-2v1": (2, 1), "keepaway-3v2": (3, 2)}
-"""Tasks for ``--task``: a plain game, or keepaway with (keepers, takers)."""
-
-SIMS = ("field2d", "mujoco")
-"""The simulators this project ships; ``sim.registry.simulator_names()`` lists every registered one."""
-
-KEEPAWAY_REGION = 3.0  # m: the keepaway square. The standard benchmark's 20 m square for
-# RoboCup simulated players (about 1 m/s) shrinks with the ERS-7's speed (0.34 m/s) to
-# about 7 m; this field is 3.6 m wide, so the largest square inside the walls with room to
-# walk around its edge is used.
-
-
-def keepaway_poses(keepers: int, takers: int, size: float) -> tuple[list[tuple[float, float, float]],
-                                                                     list[tuple[float, float, float]],
-                                                                     tuple[float, float]]:
-    """Start poses for keepers (corners, facing the centre), takers (the last corner) and the ball."""
-    h = size / 2 - 0.35
-    corners = [(-h, -h), (h, -h), (h, h), (-h, h)]
-    keeper_poses = [(x, y, math.atan2(-y, -x)) for x, y in corners[:keepers]]
-    tx, ty = corners[3]
-    taker_poses = [(tx + 0.3 * i, ty - 0.3 * i, math.atan2(-ty, -tx)) for i in range(takers)]
-    kx, ky = corners[0]
-    return keeper_poses, taker_poses, (kx + 0.45, ky + 0.45)
-
-
 def build_world(
     team: PlayerModule,
     robots: int = 1,
@@ -233,39 +180,29 @@ def build_world(
 ) -> World:
     """A field with ``robots`` of ``team`` (team 0) and ``opponent_count`` of ``opponents``.
 
-    For a keepaway task the counts come from the task and the opponents are the takers.
-    ``sim`` names a registered simulator (``sim.registry``: field2d, mujoco, or one a
-    package adds); a ValueError names the ones there are.
+    ``task`` and ``sim`` name a registered task and simulator (``sim.registry``: game,
+    keepaway-2v1, keepaway-3v2; field2d, mujoco; or ones a package adds); a ValueError
+    names the ones there are. A task that fixes its team sizes (keepaway) overrides the
+    counts; its opponents are then the takers.
     """
-    if task not in TASKS:
-        raise ValueError(f"task {task!r}: unknown; use one of {', '.join(TASKS)}")
     try:
-        simulator = get_simulator(sim)
+        simulator, setup_task = get_simulator(sim), get_task(task)
     except SimulatorError as exc:
         raise ValueError(str(exc)) from exc
+    if setup_task.sizes is not None:
+        robots, opponent_count = setup_task.sizes
+    if setup_task.needs_opponents and opponents is None:
+        raise ValueError(f"task {task}: needs an opponents player (--opponents)")
+    setup = setup_task.setup(spec, robots, opponent_count if opponents is not None else 0)
     world = simulator.world(spec, seed=seed, radio=Radio(radio, seed=seed + 1))
-    referee: Any
-    region = 0.0
-    if task == "game":
-        most = max_team_size(spec)
-        if not 1 <= robots <= most:
-            raise ValueError(f"robots={robots}: a team fields 1 to at most {most} robots on this field")
-        if opponents is not None and not 0 <= opponent_count <= most:
-            raise ValueError(f"opponent robots={opponent_count}: 0 to at most {most} on this field")
-        referee = GameReferee()
-        sides = [(0, team, start_poses(0, robots, spec))]
-        if opponents is not None and opponent_count:
-            sides.append((1, opponents, start_poses(1, opponent_count, spec)))
-    else:
-        keepers, takers = TASKS[task]  # type: ignore[misc]
-        if opponents is None:
-            raise ValueError(f"task {task}: needs a takers player (--opponents)")
-        region = KEEPAWAY_REGION
-        keeper_poses, taker_poses, ball = keepaway_poses(keepers, takers, region)
-        world.ball_start = ball
-        world.place_ball(*ball)
-        sides = [(0, team, keeper_poses), (1, opponents, taker_poses)]
-        referee = KeepawayReferee(region, tuple(range(keepers + 1, keepers + takers + 1)))
+    region = setup.region
+    world.ball_start = setup.ball
+    if setup.ball != (0.0, 0.0):
+        world.place_ball(*setup.ball)
+    sides = [(0, team, setup.team)]
+    if opponents is not None and setup.opponents:
+        sides.append((1, opponents, setup.opponents))
+    referee = setup.referee
     number = 1
     for side, player, poses in sides:
         count = len(poses)
@@ -357,6 +294,8 @@ def play(
         if writer is not None:
             writer.close()
             world.observers.remove(writer)
-    score = list(world.referee.score) if isinstance(world.referee, GameReferee) else [0, 0]
-    episodes = list(world.referee.episodes) if isinstance(world.referee, KeepawayReferee) else []
-    return MatchResult(played, played / FRAME_RATE, wall, score, stats, events, episodes, log, interrupted)
+    score = list(getattr(world.referee, "score", (0, 0)))
+    episodic = hasattr(world.referee, "episodes")
+    episodes = list(getattr(world.referee, "episodes", ()))
+    return MatchResult(played, played / FRAME_RATE, wall, score, stats, events, episodes, episodic, log,
+                       interrupted)

@@ -46,6 +46,8 @@ from skills.worldmodel import Sensors
 
 from .fault import Fault, error_line, fault_from
 from .radio import RadioConfig
+from .registry import task as get_task
+from .registry import task_names
 from .runner import PlayerModule, build_world, load_player
 from .session_eval import (
     EVAL_LIMIT,
@@ -289,8 +291,9 @@ class Session:
         self.eval_limit = eval_limit
         self.player_spec = player
         self.player: PlayerModule = load_player(player)
+        default = get_task(task).opponents if task in task_names() else ""
         self.opponents = load_player(opponents, role="opponents") if opponents else (
-            load_player("players.takers", role="takers") if task != "game" else None)
+            load_player(default, role="opponents") if default else None)
         self.world = build_world(self.player, robots, self.opponents,
                                  opponent_robots if self.opponents else 0,
                                  seed=seed, radio=radio, task=task, sim=sim)

@@ -246,7 +246,7 @@ class World:
         self.bx = self.by = 0.0  # ball position at the end of the last frame
         self._start: dict[int, tuple[float, float, float]] = {}
         self._sensor_rng: dict[int, Noise] = {}
-        self._geometry = FieldGeometry.of(spec)
+        self.geometry = FieldGeometry.of(spec)
 
     # ----- robots --------------------------------------------------------------------------------
     def add_robot(self, number: int, team: int, pose: Sequence[float],
@@ -317,7 +317,7 @@ class World:
             robot.head_pan, robot.head_tilt, robot.mouth, robot.chin,
             self._infrared(robot, eye, others, rng),
             robot.leg_load, robot.step_phase, robot.fallen, radio, robot.special,
-            goal_fill(eye, self._geometry),
+            goal_fill(eye, self.geometry),
         ))
 
     def step(self, commands: Optional[Mapping[int, Command]] = None) -> None:

@@ -106,7 +106,7 @@ class Field2D(World):
         return p.x, p.y, v.x, v.y
 
     def _infrared(self, robot: SimulatedRobot, eye: Eye, others: list[Eye], rng: Noise) -> float:
-        return infrared_at(eye, others, self.bx, self.by, self._geometry, rng)
+        return infrared_at(eye, others, self.bx, self.by, self.geometry, rng)
 
     def _physics(self) -> None:
         dt = FRAME_TIME / self.substeps
