@@ -3,7 +3,8 @@
 Write behaviours as :class:`Action` subclasses with the seed's hooks (``beginAction``,
 ``decideNextAction``, ``finishAction``), compose them through slots (``subState``),
 parent-side hysteresis (``doHysteresis``) and ``outState`` pipelines (``a >> b``), and run
-them one frame at a time with :class:`Brain`. Pure Python, no dependencies.
+them one frame at a time with :class:`Brain`; :func:`walk` finds every action a tree
+defines. Pure Python, no dependencies.
 """
 
 from .action import SUBSTATE, Action, Condition, Decision
@@ -23,6 +24,7 @@ from .hysteresis import Band, Ladder
 from .outcome import DONE, Done, FinishReason, fail
 from .pipeline import Pipeline
 from .trace import TraceEvent, TraceRecorder, active_path, read_jsonl, rich_tree
+from .tree import defined_actions, walk
 
 __version__ = "0.1.0"
 
@@ -54,7 +56,9 @@ __all__ = [
     "TraceRecorder",
     "__version__",
     "active_path",
+    "defined_actions",
     "fail",
     "read_jsonl",
     "rich_tree",
+    "walk",
 ]

@@ -71,7 +71,7 @@ from typing import Any, Optional
 
 from .action import Action
 from .errors import ActionError
-from .report import reachable_actions
+from .tree import walk
 
 __all__ = ["CheckError", "ModuleWatcher", "RebuildError", "ReloadResult", "check_source",
            "rebuild"]
@@ -268,7 +268,7 @@ class ModuleWatcher:
             return result
         names = self.order(changed)
         roots = list(roots)
-        built = {id(a): (a, _init_key(type(a))) for a in reachable_actions(roots)
+        built = {id(a): (a, _init_key(type(a))) for a in walk(*roots)
                  if type(a).__module__ in names}
         importlib.invalidate_caches()
         for name in names:
@@ -354,7 +354,7 @@ def _mtime(path: str) -> tuple[int, int]:
 def _swap_classes(roots: Iterable[Action], modules: set[str]) -> list[tuple[Action, type]]:
     """Pass 1: give each instance of a reloaded class its new class; return (instance, old class)."""
     moved: list[tuple[Action, type]] = []
-    for obj in reachable_actions(roots):
+    for obj in list(walk(*roots)):
         old = type(obj)
         if old.__module__ not in modules:
             continue

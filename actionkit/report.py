@@ -9,8 +9,8 @@ From a stream of begin/finish :class:`~actionkit.trace.TraceEvent` the report fi
 - runs that ended by an error, with the error;
 - per action, the number of runs and their mean length in frames.
 
-``defined_actions(root)`` lists the actions reachable from a root: its slots, outStates,
-pipeline stages and Action-valued attributes (also inside lists, tuples and dicts).
+``defined_actions(root)`` (from :mod:`actionkit.tree`, kept here for existing imports)
+lists the names of the actions :func:`~actionkit.tree.walk` finds from a root.
 """
 
 from __future__ import annotations
@@ -18,46 +18,14 @@ from __future__ import annotations
 from collections import Counter, defaultdict
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
-from typing import Any, Optional
+from typing import Optional
 
-from .action import Action
 from .trace import TraceEvent
+from .tree import defined_actions
 
-__all__ = [
-    "CHATTER_FRAMES", "Report", "Run", "anomaly_report", "defined_actions", "reachable_actions",
-    "runs_from_events",
-]
+__all__ = ["CHATTER_FRAMES", "Report", "Run", "anomaly_report", "defined_actions", "runs_from_events"]
 
 CHATTER_FRAMES = 5  # a run this short that gives way to its predecessor's rival is a chatter
-
-
-def reachable_actions(roots: Iterable[Action]) -> list[Action]:
-    """Every Action reachable from ``roots`` through slots, outStates and attributes (also
-    inside lists, tuples, sets and dicts), depth first, each once."""
-    seen: set[int] = set()
-    out: list[Action] = []
-    stack: list[Any] = list(reversed(list(roots)))
-    while stack:
-        obj = stack.pop()
-        if isinstance(obj, Action):
-            if id(obj) in seen:
-                continue
-            seen.add(id(obj))
-            out.append(obj)
-            children: list[Any] = list(obj.slots.values())
-            children.append(obj.outState)
-            children.extend(vars(obj).values())
-            stack.extend(reversed(children))
-        elif isinstance(obj, (list, tuple, set)):
-            stack.extend(reversed(list(obj)))
-        elif isinstance(obj, dict):
-            stack.extend(reversed(list(obj.values())))
-    return out
-
-
-def defined_actions(root: Action) -> list[str]:
-    """Names of every action reachable from ``root``, root first, each name once."""
-    return list(dict.fromkeys(a.name for a in reachable_actions([root])))
 
 
 @dataclass(frozen=True)

@@ -15,6 +15,8 @@ from collections.abc import Iterable, Iterator
 from pathlib import Path
 from typing import IO, TYPE_CHECKING, Any, NamedTuple, Optional, Union
 
+from .tree import defined_actions
+
 if TYPE_CHECKING:
     from rich.tree import Tree
 
@@ -91,8 +93,6 @@ class TraceRecorder:
     @classmethod
     def attach(cls, brain: Brain) -> TraceRecorder:
         """Make a recorder for ``brain`` (noting the actions its root defines) and add it."""
-        from .report import defined_actions
-
         recorder = cls(brain.name, defined_actions(brain.root))
         brain.add_observer(recorder)
         return recorder

@@ -1,0 +1,59 @@
+"""Walking an action tree: every action a behaviour defines, found from its root.
+
+:func:`walk` is the one traversal that the trace header (:func:`defined_actions`), the
+anomaly report and hot reload use. It follows what an action holds, not what is running:
+slots and their occupants, the ``outState`` pipe and every attribute (also inside lists,
+tuples, sets and dict values), so a child that has never run is found too. For what runs
+now, follow ``Action.active_children()`` from ``Brain.active_root``.
+
+>>> from actionkit import Action, walk
+>>> root = Action(name="Root")
+>>> root.subState = Action(name="Leaf")
+>>> [a.name for a in walk(root)]
+['Root', 'Leaf']
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from typing import Any
+
+from .action import Action
+
+__all__ = ["defined_actions", "walk"]
+
+
+def walk(*roots: Action) -> Iterator[Action]:
+    """Yield every Action reachable from ``roots``, each once, depth first, parents first.
+
+    From an action the walk goes to its slots' occupants (in slot order), then its
+    ``outState``, then its attributes in definition order; lists, tuples, sets and dict
+    values are looked into, other objects are not. An action reached twice (or through a
+    cycle) is yielded the first time only.
+
+    It is lazy (slots and containers are looked into when the walk reaches them): to
+    change the tree while walking it, as a reload swapping classes does, take
+    ``list(walk(...))`` first.
+    """
+    seen: set[int] = set()
+    stack: list[Any] = list(reversed(roots))
+    while stack:
+        obj = stack.pop()
+        if isinstance(obj, Action):
+            if id(obj) in seen:
+                continue
+            seen.add(id(obj))
+            children: list[Any] = list(obj.slots.values())
+            children.append(obj.outState)
+            children.extend(vars(obj).values())
+            stack.extend(reversed(children))
+            yield obj
+        elif isinstance(obj, (list, tuple, set)):
+            stack.extend(reversed(list(obj)))
+        elif isinstance(obj, dict):
+            stack.extend(reversed(list(obj.values())))
+
+
+def defined_actions(root: Action) -> list[str]:
+    """Names of every action :func:`walk` finds from ``root``, root first, each name once."""
+    return list(dict.fromkeys(a.name for a in walk(root)))
