@@ -17,13 +17,26 @@ another action, whichever is first), so always before another action begins in t
 slot. Children finish before their parent. An instance runs at most once per frame.
 
 Inside ``finishAction()``, ``self.finishReason`` says why the run ended.
+
+The engine protocol, between an action and its Brain (a behaviour needs none of it):
+
+- the Brain changes an action's run only through ``engine_begin`` (a run starts, just
+  before ``beginAction``) and ``engine_finish`` (it ends, just before ``finishAction``),
+  besides the seed's ``counter``, ``lastFrameID`` and ``outcome`` that it sets as above;
+- an action asks its Brain through ``Brain.run_slot`` (execute a slot) and
+  ``Brain.finish`` (end a run);
+- on the per-frame path the Brain reads the run record (``_runOwner``, ``_runSlot``,
+  ``_brain``) and the slot tables (``_slots``) directly and, on a handover, puts the
+  successor into the slot table: an attribute read costs a fraction of a call;
+- hot reload re-runs ``__init__`` on a live action between ``engine_detach`` and
+  ``engine_reattach``, which keep the engine's state.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from types import MappingProxyType
-from typing import TYPE_CHECKING, Optional, Union
+from typing import TYPE_CHECKING, Any, Optional, Union
 
 from .errors import BrainStateError, ConditionError, NotAnActionError
 from .frame import Frame
@@ -45,6 +58,10 @@ Decision = Optional[Union["Action", Done]]
 
 Condition = Callable[[], object]
 """A hysteresis condition: called with no arguments, its truth value is used."""
+
+_ENGINE_STATE = ("counter", "lastFrameID", "finishReason", "outcome", "frame", "_outState",
+                 "_brain", "_runOwner", "_runSlot")
+"""Instance attributes the engine maintains besides the slot table ``_slots``."""
 
 
 class Action:
@@ -192,7 +209,7 @@ class Action:
         slots[name] = action
         if old is not None and old._runOwner is self and old._runSlot == name:
             assert self._brain is not None
-            self._brain._finish(old, FinishReason.PREEMPTED)
+            self._brain.finish(old, FinishReason.PREEMPTED)
 
     def runSubState(self) -> Optional[Done]:
         """Execute the default slot's occupant this frame, following its handovers.
@@ -206,7 +223,7 @@ class Action:
                 f"{self.name}.runSubState() was called outside a frame; call it from "
                 "beginAction or decideNextAction while a Brain runs this action"
             )
-        return brain._run_slot(self, SUBSTATE)
+        return brain.run_slot(self, SUBSTATE)
 
     def run_slot(self, name: str, action: Optional[Action] = None) -> Optional[Done]:
         """Execute slot ``name`` (after putting ``action`` there, if given); see runSubState."""
@@ -218,7 +235,7 @@ class Action:
                 f"{self.name}.run_slot({name!r}) was called outside a frame; call it from "
                 "beginAction or decideNextAction while a Brain runs this action"
             )
-        return brain._run_slot(self, name)
+        return brain.run_slot(self, name)
 
     # ----- hysteresis (seed 3.3.5) ----------------------------------------------------
     def doHysteresis(
@@ -255,6 +272,65 @@ class Action:
         elif condition2():
             self.set_slot(slot, action1)
         return slots.get(slot)
+
+    # ----- engine protocol (module docstring): called by the Brain and by hot reload -----
+    def engine_begin(self, owner: Union[Action, Brain], slot: str, brain: Brain) -> None:
+        """A run starts in ``owner``'s slot ``slot`` under ``brain``: record them, take
+        the Brain's frame, ``counter = 0``, ``finishReason = None``. Semantics step 1; the
+        Brain calls it just before ``beginAction()``, after its checks."""
+        self._runOwner = owner
+        self._runSlot = slot
+        self._brain = brain
+        self.frame = brain.frame
+        self.counter = 0
+        self.finishReason = None
+
+    def engine_finish(self, reason: FinishReason) -> None:
+        """The run ends with ``reason``: not in a run any more (``inRun`` False, no
+        ``parent`` or ``slot_name``), ``finishReason = reason``; ``counter``,
+        ``lastFrameID``, ``frame`` and the Brain are kept. The Brain calls it after this
+        action's children have ended and just before ``finishAction()``."""
+        self._runOwner = None
+        self._runSlot = None
+        self.finishReason = reason
+
+    @property
+    def engine_initialised(self) -> bool:
+        """True once ``Action.__init__`` has run on this instance (a subclass that forgot
+        ``super().__init__()`` is not runnable; the Brain checks before a run begins)."""
+        return "_slots" in self.__dict__
+
+    def engine_detach(self) -> dict[str, Any]:
+        """Take the engine's state (run record, seed fields, outState, slot table) out of
+        this action and return it; an empty slot table is left, so ``__init__`` can run
+        again without touching the live run. Follow with ``engine_reattach``."""
+        state = vars(self)
+        saved = {key: state.pop(key) for key in ("_slots", *_ENGINE_STATE) if key in state}
+        state["_slots"] = {}
+        return saved
+
+    def engine_reattach(
+        self,
+        saved: dict[str, Any],
+        keep: Callable[[Optional[Action]], Optional[Action]] = lambda action: action,
+    ) -> None:
+        """Put back the state ``engine_detach`` returned, over what ``__init__`` set since.
+
+        The old slot table comes back (the same dict) with each slot that ``__init__``
+        added and it lacked, holding ``keep(occupant)``; the other engine attributes get
+        their old values (or their class defaults, if they had none).
+        """
+        state = vars(self)
+        slots: dict[str, Optional[Action]] = saved.get("_slots", {})
+        for name, occupant in state["_slots"].items():
+            if name not in slots:
+                slots[name] = keep(occupant)
+        for key in _ENGINE_STATE:
+            if key in saved:
+                state[key] = saved[key]
+            else:
+                state.pop(key, None)
+        state["_slots"] = slots
 
     # ----- helpers --------------------------------------------------------------------
     def _frame_id(self) -> int:

@@ -68,7 +68,11 @@ _CLOSED = FinishReason.CLOSED
 
 
 class Brain:
-    """Runs ``root`` one frame per ``step()``; see the module docstring for the semantics."""
+    """Runs ``root`` one frame per ``step()``; see the module docstring for the semantics.
+
+    Its actions reach it through ``run_slot`` and ``finish``; it reaches them through the
+    engine protocol of :mod:`actionkit.action` (``engine_begin``, ``engine_finish``).
+    """
 
     def __init__(
         self,
@@ -119,7 +123,14 @@ class Brain:
         old = self._slots[ROOT_SLOT]
         self._slots[ROOT_SLOT] = action
         if old is not None and old is not action and old._runOwner is self:
-            self._finish(old, _PREEMPTED)
+            self.finish(old, _PREEMPTED)
+
+    @property
+    def active_root(self) -> Optional[Action]:
+        """The root action while it is in a run in this Brain, else None (before the first
+        frame, once the root ended with a Done until the next frame, after ``close()``)."""
+        root = self._slots[ROOT_SLOT]
+        return root if root is not None and root._runOwner is self else None
 
     @property
     def closed(self) -> bool:
@@ -145,7 +156,7 @@ class Brain:
         frame.percept = percept
         frame.command = command = self._command_factory()
         try:
-            self.outcome = self._run_slot(self, ROOT_SLOT)
+            self.outcome = self.run_slot(self, ROOT_SLOT)
         finally:
             self._stepping = False
             self._failing = None
@@ -164,9 +175,9 @@ class Brain:
         if self._closed:
             return
         self._closed = True
-        root = self._slots[ROOT_SLOT]
-        if root is not None and root._runOwner is self:
-            self._finish(root, _CLOSED)
+        root = self.active_root
+        if root is not None:
+            self.finish(root, _CLOSED)
 
     def __enter__(self) -> Brain:
         return self
@@ -197,8 +208,17 @@ class Brain:
         return f"<Brain {self.name!r} frame={self.frameID} root={self._slots[ROOT_SLOT]!r}>"
 
     # ----- the engine -----------------------------------------------------------------
-    def _run_slot(self, owner: Union[Action, Brain], name: str) -> Optional[Done]:
-        """Execute the occupant of ``owner``'s slot ``name`` and follow its handovers."""
+    def run_slot(self, owner: Union[Action, Brain], name: str) -> Optional[Done]:
+        """Execute the occupant of ``owner``'s slot ``name`` this frame, following its handovers.
+
+        Steps 1-5 of the semantics (module :mod:`actionkit.action`): returns None while
+        the occupant goes on, or the Done it ended with; after a handover the slot holds
+        the successor. ``owner`` is this Brain (its root slot, from ``step``) or an action
+        in a run here: ``Action.runSubState`` and ``Action.run_slot`` call it, and a
+        behaviour calls those. Raises EmptySlotError for an empty slot, BrainStateError
+        when ``owner`` is an action not in a run, SlotConflictError when the occupant was
+        already executed this frame, and what the hooks raise (see the module docstring).
+        """
         slots = owner._slots
         action = slots.get(name)
         if action is None:
@@ -249,7 +269,7 @@ class Brain:
                 if self._tracing:
                     self._emit("decide", action, name, None, "handover")
                     self._emit("handover", action, name, None, result.name)
-                self._finish(action, _HANDOVER)  # if finishAction raises, X stays in the slot
+                self.finish(action, _HANDOVER)  # if finishAction raises, X stays in the slot
                 slots[name] = result
                 action = result
                 continue
@@ -257,7 +277,7 @@ class Brain:
                 if self._tracing:
                     self._emit("decide", action, name, None, repr(result))
                 action.outcome = result
-                self._finish(action, _DONE, None if result.ok else result.reason)
+                self.finish(action, _DONE, None if result.ok else result.reason)
                 return result
             bad = NotAnActionError(
                 f"{action.path}.decideNextAction() returned {result!r} at frame {f}; return "
@@ -270,7 +290,7 @@ class Brain:
         self, action: Action, target: Action, chain: list[Action], f: int
     ) -> Optional[Exception]:
         """Why ``action`` may not hand over to ``target`` now, or None if it may."""
-        if "_slots" not in target.__dict__:
+        if not target.engine_initialised:
             return ActionInitError(
                 f"{action.path} handed over to a {type(target).__name__} whose __init__ did "
                 "not call super().__init__(); add it as the first line of __init__"
@@ -306,7 +326,7 @@ class Brain:
             raise NotAnActionError(
                 f"{_describe(owner)}: slot {name!r} holds {action!r}, not an Action (frame {f})"
             )
-        if "_slots" not in action.__dict__:
+        if not action.engine_initialised:
             raise ActionInitError(
                 f"{type(action).__name__}.__init__ did not call super().__init__(); "
                 "add it as the first line of __init__"
@@ -324,13 +344,8 @@ class Brain:
                     f"{action.path} is in a run in another Brain; an action instance belongs "
                     "to one Brain at a time"
                 )
-            self._finish(action, _PREEMPTED)
-        action._runOwner = owner
-        action._runSlot = name
-        action._brain = self
-        action.frame = self.frame
-        action.counter = 0
-        action.finishReason = None
+            self.finish(action, _PREEMPTED)
+        action.engine_begin(owner, name, self)
         if self._tracing:
             self._emit("begin", action, name, None, None)
         try:
@@ -369,9 +384,9 @@ class Brain:
                 continue  # ended meanwhile, by a sibling's finishAction
             try:
                 if reason is not None:
-                    self._finish(child, reason)
+                    self.finish(child, reason)
                 else:
-                    self._finish(child, _PARENT_ENDED if child.lastFrameID == f else _NOT_EXECUTED)
+                    self.finish(child, _PARENT_ENDED if child.lastFrameID == f else _NOT_EXECUTED)
             except BaseException as exc:
                 if error is None:
                     error = exc
@@ -386,11 +401,15 @@ class Brain:
         except BaseException as other:
             _note(exc, f"actionkit: while finishing {action.path}'s children: {other!r}")
 
-    def _finish(self, action: Action, reason: FinishReason, detail: Optional[str] = None) -> None:
-        """End ``action``'s run: its active children first (deepest first), then itself.
+    def finish(self, action: Action, reason: FinishReason, detail: Optional[str] = None) -> None:
+        """End the run of ``action`` (in a run in this Brain) now, with ``reason``.
 
-        Every run in the subtree is closed even if a ``finishAction`` raises; the first
-        exception is re-raised at the end.
+        Its active children end first (slot order, deepest first: PARENT_ENDED if
+        executed this frame, else NOT_EXECUTED; CLOSED when ``reason`` is), then observers
+        get the ``finish`` event (with ``detail``), then ``action.engine_finish(reason)``,
+        then ``action.finishAction()``. Every run in the subtree ends even if a
+        ``finishAction`` raises; the first exception is re-raised at the end. The engine
+        calls it, and ``Action.set_slot`` with PREEMPTED; a behaviour assigns a slot instead.
         """
         error: Optional[BaseException] = None
         active = [c for c in action._slots.values() if c is not None and c._runOwner is action]
@@ -401,9 +420,7 @@ class Brain:
                 error = exc
         if self._tracing:
             self._emit("finish", action, action._runSlot or "", reason, detail)
-        action._runOwner = None
-        action._runSlot = None
-        action.finishReason = reason
+        action.engine_finish(reason)
         try:
             action.finishAction()
         except BaseException as exc:
@@ -418,7 +435,7 @@ class Brain:
         self._annotate(action, hook, exc)
         if action._runOwner is not None:
             try:
-                self._finish(action, _ERROR, f"{type(exc).__name__}: {exc}")
+                self.finish(action, _ERROR, f"{type(exc).__name__}: {exc}")
             except BaseException as other:
                 if other is not exc:
                     _note(exc, f"actionkit: while finishing {action.name} after it: {other!r}")

@@ -78,9 +78,6 @@ __all__ = ["CheckError", "ModuleWatcher", "RebuildError", "ReloadResult", "check
 
 REBUILD_FLAG = "reload_rebuild"
 """Class attribute by which an action opts in to having ``__init__`` re-run on reload."""
-_ENGINE_STATE = ("counter", "lastFrameID", "finishReason", "outcome", "frame", "_outState",
-                 "_brain", "_runOwner", "_runSlot")
-"""Instance attributes the Brain maintains: a rebuild keeps them (``_slots`` is merged)."""
 
 
 class RebuildError(ActionError):
@@ -391,9 +388,7 @@ def rebuild(action: Action) -> None:
     args, kwargs = _rebuild_args(action)
     state = vars(action)
     old = dict(state)
-    for key in ("_slots", *_ENGINE_STATE):
-        state.pop(key, None)  # a fresh object to __init__: it cannot touch the live run
-    state["_slots"] = {}
+    engine = action.engine_detach()  # a fresh object to __init__: it cannot touch the live run
     try:
         type(action).__init__(action, *args, **kwargs)
     except BaseException:
@@ -407,17 +402,7 @@ def rebuild(action: Action) -> None:
                 and type(value).__qualname__ == type(before).__qualname__):
             kept[id(value)] = before
             state[key] = before
-    new_slots = state["_slots"]
-    slots = old.get("_slots", {})
-    for name, occupant in new_slots.items():
-        if name not in slots:
-            slots[name] = kept.get(id(occupant), occupant)
-    for key in _ENGINE_STATE:
-        if key in old:
-            state[key] = old[key]
-        else:
-            state.pop(key, None)
-    state["_slots"] = slots
+    action.engine_reattach(engine, lambda occupant: kept.get(id(occupant), occupant))
     if kept:
         for key, value in state.items():
             if old.get(key) is not value:

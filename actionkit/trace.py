@@ -178,10 +178,8 @@ def active_path(brain: Brain) -> str:
     ``Goalie[12]>DefendGoal[3]>TrackBall[3]``; parallel slots appear in braces:
     ``Player[5]>{legs: Chase[5], head: Track[2]}``. Empty string if nothing runs.
     """
-    root = brain._slots.get("root")
-    if root is None or root._runOwner is not brain:
-        return ""
-    return _path_of(root)
+    root = brain.active_root
+    return _path_of(root) if root is not None else ""
 
 
 def rich_tree(brain: Brain) -> Tree:
@@ -189,8 +187,8 @@ def rich_tree(brain: Brain) -> Tree:
     from rich.tree import Tree
 
     tree = Tree(f"[bold]{brain.name}[/] frame {brain.frameID}")
-    root = brain._slots.get("root")
-    if root is not None and root._runOwner is brain:
+    root = brain.active_root
+    if root is not None:
         _grow(tree, "root", root)
     return tree
 

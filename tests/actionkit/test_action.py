@@ -227,3 +227,63 @@ def test_brain_close_finishes_deepest_first(frames):
             brain.step()
     finishes = [e[2] for e in log if e[1] == "finish"]
     assert finishes == ["leaf", "mid", "top"]
+
+
+def test_engine_detach_leaves_a_fresh_action_and_reattach_restores_the_run_and_adds_new_slots():
+    class Top(Action):
+        def decideNextAction(self):
+            self.runSubState()
+
+    top, leaf = Top(name="top"), Action(name="leaf")
+    top.subState = leaf
+    top.outState = Action(name="next")
+    brain = Brain(top)
+    brain.step()
+    brain.step()
+    table = top.__dict__["_slots"]
+    saved = top.engine_detach()
+    assert not top.inRun and top.slots == {} and top.lastFrameID == 0
+    Action.__init__(top, "top")  # what a rebuild does between the two calls
+    replacement = Action(name="replacement")
+    top.set_slot("head", Action(name="head"))
+    top.set_slot("subState", Action(name="new leaf"))
+    top.engine_reattach(saved, lambda a: replacement if a.name == "head" else a)
+    assert top.__dict__["_slots"] is table
+    assert dict(top.slots) == {"subState": leaf, "head": replacement}
+    assert top.inRun and top.counter == 2 and top.lastFrameID == 2 and top.outState.name == "next"
+    brain.step()
+    assert top.counter == 3 and leaf.counter == 3
+
+
+def test_engine_initialised_tells_whether_action_init_ran():
+    class Forgot(Action):
+        def __init__(self):
+            pass
+
+    assert Action().engine_initialised and not Forgot().engine_initialised
+
+
+def test_no_module_reaches_into_another_objects_privates_but_the_brains_run_record():
+    # The seams of issue 14: outside action.py only brain.py reads an action's run record
+    # and slot table (documented in actionkit.action), and no module names them as strings.
+    import ast
+    from pathlib import Path
+
+    import actionkit
+
+    allowed = {
+        "action.py": {"_runOwner", "_runSlot"},  # other Actions' fields, in their own class
+        "brain.py": {"_runOwner", "_runSlot", "_brain", "_slots"},
+    }
+    engine_names = {"_slots", "_runOwner", "_runSlot", "_brain", "_outState"}
+    found = {}
+    for path in sorted(Path(actionkit.__file__).parent.glob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if (isinstance(node, ast.Attribute) and node.attr.startswith("_")
+                    and not node.attr.startswith("__")
+                    and not (isinstance(node.value, ast.Name) and node.value.id in ("self", "cls"))):
+                found.setdefault(path.name, set()).add(node.attr)
+            elif (isinstance(node, ast.Constant) and node.value in engine_names
+                    and path.name != "action.py"):
+                found.setdefault(path.name, set()).add(repr(node.value))
+    assert found == allowed

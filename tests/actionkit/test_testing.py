@@ -92,7 +92,7 @@ def _sweep_stopping_at_the_first_error(self, action, f):
     for child in [c for c in action._slots.values()
                   if c is not None and c._runOwner is action and c.lastFrameID != f]:
         if child._runOwner is action:
-            self._finish(child, FinishReason.NOT_EXECUTED)
+            self.finish(child, FinishReason.NOT_EXECUTED)
 
 
 def test_the_tree_strategy_finds_the_old_late_finish_bug_within_a_few_hundred_trees(monkeypatch):
