@@ -10,14 +10,12 @@ an ERS-7 on the 2004 legged-league carpet.
 
 from __future__ import annotations
 
-import math
+from skills.contract import ERS7, FRAME_RATE
 
-from skills.contract import FRAME_RATE
-
-# ----- the body ------------------------------------------------------------------------------
-BODY_LENGTH = 0.30  # m (issue 3: ERS-7 about 0.30 x 0.18 m, 1.6 kg)
-BODY_WIDTH = 0.18
-BODY_MASS = 1.6  # kg
+# ----- the body: the robot profile's (skills.contract.ERS7) ------------------------------------
+BODY_LENGTH = ERS7.body_length  # m
+BODY_WIDTH = ERS7.body_width  # m
+BODY_MASS = ERS7.mass  # kg
 
 # ----- localisation ----------------------------------------------------------------------------
 POSE_SD_XY = 0.08  # m, stationary localisation error
@@ -26,10 +24,10 @@ POSE_ERROR_KEEP = 0.97  # per frame: the localisation error drifts slowly (AR(1)
 
 # ----- head, camera, infrared ------------------------------------------------------------------
 HEAD_SPEED = 4.0  # rad/s, pan and tilt
-CAMERA_FORWARD = 0.17  # m, camera ahead of the body centre
-CAMERA_HEIGHT = 0.20  # m above the carpet
-HFOV: float = math.radians(56.9)  # ERS-7 camera field of view (issue 3: about 57 x 45 deg)
-VFOV: float = math.radians(45.2)
+CAMERA_FORWARD = ERS7.camera_forward  # m, camera ahead of the body centre
+CAMERA_HEIGHT = ERS7.camera_height  # m above the carpet
+HFOV: float = ERS7.hfov  # rad, the camera's field of view
+VFOV: float = ERS7.vfov
 BALL_RANGE = 4.5  # m, farthest ball a blob can be found
 ROBOT_RANGE = 3.5  # m
 MISS_BASE = 0.03  # probability of missing a visible ball, plus MISS_PER_METRE per metre

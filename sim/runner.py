@@ -24,7 +24,7 @@ from types import ModuleType
 from typing import Any, Optional
 
 from actionkit import Action
-from skills.contract import FRAME_RATE
+from skills.contract import ERS7, FRAME_RATE, RobotLimits
 from skills.robot import Robot, RobotInfo
 
 from .fault import FaultGuard, FaultLog, error_line, fault_site, shown_file
@@ -177,13 +177,15 @@ def build_world(
     radio: RadioConfig = RadioConfig(),
     task: str = "game",
     sim: str = "field2d",
+    limits: RobotLimits = ERS7,
 ) -> World:
     """A field with ``robots`` of ``team`` (team 0) and ``opponent_count`` of ``opponents``.
 
     ``task`` and ``sim`` name a registered task and simulator (``sim.registry``: game,
     keepaway-2v1, keepaway-3v2; field2d, mujoco; or ones a package adds); a ValueError
     names the ones there are. A task that fixes its team sizes (keepaway) overrides the
-    counts; its opponents are then the takers.
+    counts; its opponents are then the takers. ``limits`` is every robot's profile
+    (``skills.contract.RobotLimits``), handed to the simulator, the Robot and ``RobotInfo``.
     """
     try:
         simulator, setup_task = get_simulator(sim), get_task(task)
@@ -208,9 +210,10 @@ def build_world(
         count = len(poses)
         for index, pose in enumerate(poses):
             info = RobotInfo(number, side, index, count, spec.length, spec.width, spec.goal_width,
-                             region)
-            controller = Robot(_make(player, info), number, side, name=f"{player.name}{number}")
-            world.add_robot(number, side, pose, controller)
+                             region, limits)
+            root = _make(player, info)
+            controller = Robot(root, number, side, limits=limits, name=f"{player.name}{number}")
+            world.add_robot(number, side, pose, controller, limits)
             number += 1
     world.referee = referee
     referee.attach(world)

@@ -114,7 +114,8 @@ class Referee(Protocol):
 class SimulatedRobot:
     """One simulated robot as referees, traces, the runner and the sensing read it.
 
-    Its state at the end of the last frame: pose ``x``, ``y``, ``a`` (and ``c``, ``s``, the
+    ``limits`` is its robot profile (``skills.contract.RobotLimits``: body, camera, speeds,
+    specials). Its state at the end of the last frame: pose ``x``, ``y``, ``a`` (and ``c``, ``s``, the
     heading's cosine and sine), turn rate ``w``; the head camera at ``cam_x``, ``cam_y``,
     ``cam_z`` looking ``pan``, ``tilt`` off the body, turning at ``pan_rate``; ``mouth``;
     ``hold_joint`` not None while the ball is held under the chin; the running ``special``
@@ -140,7 +141,7 @@ class SimulatedRobot:
         self.c, self.s = 1.0, 0.0
         self.w = 0.0
         self.cam_x = self.cam_y = 0.0
-        self.cam_z = ers7.CAMERA_HEIGHT  # m: the camera's height; a legged simulator updates it
+        self.cam_z = limits.camera_height  # m: the camera's height; a legged simulator updates it
         self.pan = self.tilt = self.pan_rate = 0.0
         self.mouth = self.mouth_command = 0.0
         self.hold_joint: Any = None
@@ -174,8 +175,9 @@ class SimulatedRobot:
     @property
     def eye(self) -> Eye:
         """Its head camera now, as the camera model (``sim.camera``) reads it."""
+        limits = self.limits
         return Eye(self.x, self.y, self.a, self.cam_x, self.cam_y, self.cam_z, self.pan, self.tilt,
-                   self.w + self.pan_rate, self.hold_joint is not None, self.team)
+                   self.w + self.pan_rate, self.hold_joint is not None, self.team, limits.hfov, limits.vfov)
 
     def to_local(self, x: float, y: float) -> tuple[float, float]:
         """Field point -> robot frame (x forward, y left), by the last frame's pose."""

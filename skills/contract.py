@@ -66,8 +66,15 @@ class CommandError(ValueError):
 
 @dataclass(frozen=True)
 class RobotLimits:
-    """What a robot can do; commands are clamped to these. Defaults: a Sony ERS-7."""
+    """A robot profile: what a kind of robot is and can do. Defaults: a Sony ERS-7.
 
+    Commands are clamped to its speeds and joint ranges and may ask only for its
+    ``specials``; a simulator builds the robot from its body and camera numbers; a player
+    reads it from ``RobotInfo.limits``. A second kind of robot is a second instance
+    (``RobotLimits(name="...", ...)``); nothing here is specific to the ERS-7 but the defaults.
+    """
+
+    name: str = "ERS-7"
     max_forward: float = 0.34  # m/s, the seed's Elliptical walk top speed (issue 3)
     max_backward: float = 0.20  # m/s
     max_left: float = 0.20  # m/s, sideways either way
@@ -78,9 +85,26 @@ class RobotLimits:
     mouth_open_max: float = 0.96  # rad, ERS-7 jaw ~55 deg
     camera_height: float = 0.20  # m above the carpet, standing
     camera_forward: float = 0.17  # m ahead of the body centre
+    hfov: float = math.radians(56.9)  # rad, camera field of view (issue 3: about 57 x 45 deg)
+    vfov: float = math.radians(45.2)
+    body_length: float = 0.30  # m (issue 3: ERS-7 about 0.30 x 0.18 m, 1.6 kg)
+    body_width: float = 0.18  # m
+    mass: float = 1.6  # kg
+    specials: tuple[str, ...] = SPECIAL_ACTIONS  # the special actions it can run
     radio_payload: int = 256  # bytes of JSON per message
     radio_messages: int = 4  # messages per frame
     indicators: tuple[str, ...] = field(default=("face", "back_front", "back_rear", "tail"))
+
+    def __post_init__(self) -> None:
+        unknown = [s for s in self.specials if s not in SPECIAL_ACTIONS]
+        if unknown:
+            raise ValueError(f"RobotLimits {self.name!r}: specials {unknown} are not special actions; "
+                             f"use some of {', '.join(SPECIAL_ACTIONS)}")
+        for name in ("max_forward", "max_backward", "max_left", "max_turn", "body_length", "body_width",
+                     "mass", "hfov", "vfov"):
+            value = getattr(self, name)
+            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+                raise ValueError(f"RobotLimits {self.name!r}: {name}={value!r} must be a positive number")
 
 
 ERS7 = RobotLimits()
@@ -222,9 +246,10 @@ class Command:
 
     def special_action(self, name: str) -> None:
         """Start a special action (a kick, or releasing the ball); it takes the legs."""
-        if name not in SPECIAL_ACTIONS:
+        if name not in self._limits.specials:
             raise CommandError(
-                f"command special_action={name!r}: unknown; use one of {', '.join(SPECIAL_ACTIONS)}"
+                f"command special_action={name!r}: not a special action of the {self._limits.name}; "
+                f"use one of {', '.join(self._limits.specials)}"
             )
         self._special = name
 

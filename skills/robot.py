@@ -36,6 +36,7 @@ class RobotInfo(NamedTuple):
     field_width: float
     goal_width: float
     region: float = 0.0  # side of the keepaway square centred on the field (0: a plain game)
+    limits: RobotLimits = ERS7  # the robot's profile: its kind, speeds, specials, body, camera
 
     @property
     def attack_direction(self) -> float:

@@ -22,9 +22,7 @@ from . import params as P
 
 __all__ = ["SimRobot"]
 
-_HALF = P.BODY_LENGTH / 2
 _cos, _sin = math.cos, math.sin
-_CAMERA_FORWARD = P.CAMERA_FORWARD
 _SLIP_SD = P.SLIP_SD
 _TURN_DRIFT_SD = P.TURN_DRIFT_SD
 _ODOMETRY_SD = P.ODOMETRY_SD
@@ -47,8 +45,9 @@ class SimRobot(SimulatedRobot):
     # Slots: the frame loop reads and writes these attributes many times a frame, and a
     # slot is faster than an instance dict of this many keys.
     __slots__ = (
-        "_pan_target", "_tilt_target", "body", "control", "gear", "group", "hold_filter", "hold_y", "pivot",
-        "shape", "space", "special_cw", "special_frame", "special_phase", "v_forward", "v_left", "v_turn",
+        "_pan_target", "_tilt_target", "body", "cam_forward", "control", "gear", "group", "half",
+        "hold_filter", "hold_y", "pivot", "shape", "space", "special_cw", "special_frame", "special_phase",
+        "v_forward", "v_left", "v_turn",
     )
 
     def __init__(
@@ -61,10 +60,13 @@ class SimRobot(SimulatedRobot):
         limits: RobotLimits = ERS7,
     ) -> None:
         super().__init__(number, team, limits, rng)
-        moment = pymunk.moment_for_box(P.BODY_MASS, (P.BODY_LENGTH, P.BODY_WIDTH))
-        self.body = body = pymunk.Body(P.BODY_MASS, moment)
+        self.half = limits.body_length / 2  # m: body centre to chest
+        self.cam_forward = limits.camera_forward  # m: body centre to camera
+        size = (limits.body_length, limits.body_width)
+        moment = pymunk.moment_for_box(limits.mass, size)
+        self.body = body = pymunk.Body(limits.mass, moment)
         self.group = number + 1
-        self.shape = shape = pymunk.Poly.create_box(body, (P.BODY_LENGTH, P.BODY_WIDTH), 0.005)
+        self.shape = shape = pymunk.Poly.create_box(body, size, 0.005)
         shape.friction = 0.4
         shape.elasticity = 0.2
         shape.filter = pymunk.ShapeFilter(group=self.group)
@@ -125,8 +127,9 @@ class SimRobot(SimulatedRobot):
         a = self.a = body.angle
         c = self.c = _cos(a)
         s = self.s = _sin(a)
-        self.cam_x = x + _CAMERA_FORWARD * c  # the head camera
-        self.cam_y = y + _CAMERA_FORWARD * s
+        forward = self.cam_forward
+        self.cam_x = x + forward * c  # the head camera
+        self.cam_y = y + forward * s
         self.w = body.angular_velocity
 
     # ----- the referee ---------------------------------------------------------------------
@@ -217,7 +220,7 @@ class SimRobot(SimulatedRobot):
         bx, by = ball.position
         lx, ly = self.to_local(bx, by)
         if self.hold_joint is not None:
-            slot_x = _HALF + P.BALL_RADIUS + 0.005
+            slot_x = self.half + P.BALL_RADIUS + 0.005
             off = math.hypot(lx - slot_x, ly - self.hold_y)
             if self.tilt > P.HOLD_TILT or off > P.HOLD_LOSE_DISTANCE:
                 self.release(ball)
@@ -226,13 +229,14 @@ class SimRobot(SimulatedRobot):
             return
         if self.grab_ban_until > self.frames:
             return  # a referee took the ball away a moment ago
-        if _HALF <= lx <= _HALF + P.GRAB_REACH and abs(ly) <= P.GRAB_HALF_WIDTH:
+        half = self.half
+        if half <= lx <= half + P.GRAB_REACH and abs(ly) <= P.GRAB_HALF_WIDTH:
             self.capture(ball, ly)
 
     def capture(self, ball: pymunk.Body, lateral: float) -> None:
         """Take the ball under the chin, at ``lateral`` off the centre line (clamped)."""
         self.hold_y = max(-P.HOLD_SLOT, min(P.HOLD_SLOT, lateral))
-        joint = pymunk.PivotJoint(self.body, ball, (_HALF + P.BALL_RADIUS + 0.005, self.hold_y), (0, 0))
+        joint = pymunk.PivotJoint(self.body, ball, (self.half + P.BALL_RADIUS + 0.005, self.hold_y), (0, 0))
         joint.max_force = P.HOLD_FORCE
         joint.error_bias = 0.1 ** 60  # pull the ball into its slot within a few substeps
         self.space.add(joint)

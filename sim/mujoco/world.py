@@ -82,6 +82,11 @@ class MujocoWorld(World):
 
     def _new_robot(self, number: int, team: int, pose: tuple[float, float, float], limits: RobotLimits,
                    rng: Noise) -> SimulatedRobot:
+        body = (limits.body_length, limits.body_width, limits.mass)
+        if body != (ERS7.body_length, ERS7.body_width, ERS7.mass):
+            raise ValueError(f"MujocoWorld: robot {number}'s profile {limits.name!r} has a {body[0]} x "
+                             f"{body[1]} m, {body[2]} kg body; this scene models the ERS-7 quadruped only "
+                             "(use field2d)")
         robot = MjRobot(number, team, f"r{number}_", limits, rng, self.walk)
         self.bodies.append(robot)
         return robot

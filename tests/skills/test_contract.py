@@ -41,7 +41,7 @@ def test_special_actions_and_indicators_reject_unknown_names():
     c = Command()
     c.special_action("forward_kick")
     assert c.special == "forward_kick"
-    with pytest.raises(CommandError, match="unknown; use one of forward_kick"):
+    with pytest.raises(CommandError, match="not a special action of the ERS-7; use one of forward_kick"):
         c.special_action("bicycle_kick")
     c.indicator("face", 3.0)
     assert c.indicators == {"face": 1.0}
