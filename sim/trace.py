@@ -33,6 +33,7 @@ from actionkit.report import defined_actions
 from skills.contract import FRAME_RATE
 
 from . import ers7
+from .world import World
 
 __all__ = [
     "BALL_FIELDS", "ROBOT_FIELDS", "TRACE_FORMAT", "Trace", "TraceError", "TraceWriter", "read_trace",
@@ -49,9 +50,9 @@ class TraceError(ValueError):
 
 
 class TraceWriter:
-    """A Field2D observer that writes one line per frame to ``target``."""
+    """A world's observer (any simulator's) that writes one line per frame to ``target``."""
 
-    def __init__(self, target: Union[str, Path, IO[str]], world: Any, players: dict[int, str]) -> None:
+    def __init__(self, target: Union[str, Path, IO[str]], world: World, players: dict[int, str]) -> None:
         self._own = isinstance(target, (str, Path))
         self._fh: IO[str]
         if isinstance(target, (str, Path)):
@@ -71,7 +72,7 @@ class TraceWriter:
         radio = getattr(world.radio, "config", None)
         header = {
             "format": TRACE_FORMAT,
-            "sim": getattr(world, "sim_name", "field2d"),
+            "sim": world.sim_name,
             "frame_rate": FRAME_RATE,
             "seed": world.seed,
             "field": asdict(world.spec),
@@ -95,7 +96,7 @@ class TraceWriter:
 
         return record
 
-    def __call__(self, world: Any) -> None:
+    def __call__(self, world: World) -> None:
         x, y, vx, vy = world.ball_state
         holder = world.holder()
         robots = []

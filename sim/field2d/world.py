@@ -28,19 +28,12 @@ _DEFAULT_SPEC = FieldSpec()
 
 
 class Field2D(World):
-    """The 2D soccer field; ``add_robot`` then ``step`` once per behaviour frame."""
+    """The 2D field in pymunk: a World whose physics runs ``substeps`` pymunk steps a frame."""
 
     sim_name: ClassVar[str] = "field2d"
 
-    def __init__(
-        self,
-        spec: FieldSpec = _DEFAULT_SPEC,
-        *,
-        seed: int = 0,
-        radio: Any = None,
-        referee: Any = None,
-        substeps: int = P.SUBSTEPS,
-    ) -> None:
+    def __init__(self, spec: FieldSpec = _DEFAULT_SPEC, *, seed: int = 0, radio: Any = None,
+                 referee: Any = None, substeps: int = P.SUBSTEPS) -> None:
         if substeps < 1:
             raise ValueError(f"Field2D: substeps={substeps} must be at least 1")
         super().__init__(spec, seed=seed, radio=radio, referee=referee)

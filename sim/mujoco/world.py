@@ -45,19 +45,12 @@ class BallHandle:
 
 
 class MujocoWorld(World):
-    """The MuJoCo soccer field; ``add_robot`` then ``step`` once per behaviour frame."""
+    """The field in MuJoCo: a World of legged robots walking on ``walk``'s Elliptical gait."""
 
     sim_name: ClassVar[str] = "mujoco"
 
-    def __init__(
-        self,
-        spec: FieldSpec = _DEFAULT_SPEC,
-        *,
-        seed: int = 0,
-        radio: Any = None,
-        referee: Any = None,
-        walk: WalkParams = DEFAULT_WALK,
-    ) -> None:
+    def __init__(self, spec: FieldSpec = _DEFAULT_SPEC, *, seed: int = 0, radio: Any = None,
+                 referee: Any = None, walk: WalkParams = DEFAULT_WALK) -> None:
         super().__init__(spec, seed=seed, radio=radio, referee=referee)
         self.walk = walk
         self.bodies: list[MjRobot] = []  # ``robots``, typed as this simulator's bodies
@@ -150,7 +143,8 @@ class MujocoWorld(World):
         return self.bx, self.by, float(v[b]), float(v[b + 1])
 
     def _infrared(self, robot: SimulatedRobot, eye: Eye, others: list[Eye], rng: Noise) -> float:
-        ir: float = robot.infrared + rng.normal() * P.IR_SD  # type: ignore[attr-defined]
+        assert isinstance(robot, MjRobot)
+        ir = robot.infrared + rng.normal() * P.IR_SD
         return min(max(ir, 0.0), P.IR_RANGE)
 
     def _read(self) -> None:
