@@ -42,9 +42,9 @@ def _chase(player, seed):
 
 
 def test_ball_chaser_reaches_the_ball_in_at_least_74_percent_of_50_trials():
-    # MuJoCo 4.1, sensing through sim.world (issue 14): 45/50 = 90 % (95 % interval 78.6-95.7 %);
-    # threshold 74 %. Before it: 44/50 = 88 % (76.2-94.4 %; seeds 0-599: 539/600 = 89.8 %,
-    # 87.2-92.0 %). The misses: a far ball found late, or the closed jaw, jutting out like a
+    # MuJoCo 4.1, sensing through sim.world (issue 14): 45/50 = 90 % (95 % interval 78.6-95.7 %),
+    # seeds 0-599: 539/600 = 89.8 % (87.2-92.0 %); threshold 74 %. Before it: 44/50 and 539/600
+    # too. The misses: a far ball found late, or the closed jaw, jutting out like a
     # snout, nudges the ball on just past the 0.30 m mark while the camera cannot see it there.
     player = load_player("players.ball_chaser")
     times = [_chase(player, seed) for seed in range(CHASE_TRIALS)]
