@@ -253,8 +253,12 @@ class Brain:
                     self._sweep_during_error(action, f, exc)
                 raise
             if result is None or result is action:
-                if action._slots:
-                    self._sweep(action, f)
+                children = action._slots
+                if children:  # a late finish is due for a child in a run not executed now
+                    for child in children.values():
+                        if child is not None and child._runOwner is action and child.lastFrameID != f:
+                            self._sweep(action, f)
+                            break
                 if self._tracing:
                     self._emit("decide", action, name, None, "continue")
                 return None

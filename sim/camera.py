@@ -29,9 +29,9 @@ __all__ = [
     "HFOV", "VFOV", "Eye", "FieldGeometry", "goal_fill", "infrared_at", "see_ball", "see_robots",
 ]
 
-HFOV: float = P.HFOV
+HFOV: Final[float] = P.HFOV
 """The ERS-7 camera's horizontal field of view (rad): an :class:`Eye`'s default."""
-VFOV: float = P.VFOV
+VFOV: Final[float] = P.VFOV
 """Its vertical field of view (rad)."""
 
 
@@ -81,27 +81,34 @@ class Eye:
 
 # Bearings are wrapped to [-pi, pi) inline, as (angle + _PI) % _TWO_PI - _PI, and the
 # module's constants are module-level names: this code runs for every robot every frame.
-_PI = math.pi
-_TWO_PI = 2 * math.pi
-_BALL_CENTRE = BALL_RADIUS  # m above the carpet
-_ROBOT_CENTRE = 0.15  # m above the carpet: where the camera aims at a robot
-_BALL_RANGE = P.BALL_RANGE
-_ROBOT_RANGE = P.ROBOT_RANGE
-_MISS_BASE = P.MISS_BASE
-_MISS_PER_METRE = P.MISS_PER_METRE
-_BLUR_ONSET = P.BLUR_ONSET
-_BLUR_MISS = P.BLUR_MISS
-_DIST_SD_0, _DIST_SD_1, _DIST_SD_2 = P.DIST_SD
-_HEADING_SD_0, _HEADING_SD_1 = P.HEADING_SD
-_IR_RANGE = P.IR_RANGE
-_IR_SD = P.IR_SD
-_BALL_R2 = BALL_RADIUS * BALL_RADIUS
-_atan2, _hypot, _sqrt = math.atan2, math.hypot, math.sqrt
-_cos, _sin, _tan = math.cos, math.sin, math.tan
-_CHIN_BLIND_TILT = P.CHIN_BLIND_TILT
-_CHIN_BLIND_RANGE = P.CHIN_BLIND_RANGE
-_GOAL_SIGHT = P.GOAL_SIGHT
-_N_GOAL_RAYS = P.GOAL_RAYS
+# They are Final, so compiled code reads them as C constants (a module global that is not
+# Final is a dictionary lookup and an unboxing per read), and math.cos, sin, tan and sqrt
+# are called as math.<name>: compiled, that is the C library call (the same function the
+# math module calls), where an alias (_cos = math.cos) is a Python call with boxed floats.
+_PI: Final[float] = math.pi
+_TWO_PI: Final[float] = 2 * math.pi
+_BALL_CENTRE: Final[float] = BALL_RADIUS  # m above the carpet
+_ROBOT_CENTRE: Final[float] = 0.15  # m above the carpet: where the camera aims at a robot
+_BALL_RANGE: Final[float] = P.BALL_RANGE
+_ROBOT_RANGE: Final[float] = P.ROBOT_RANGE
+_MISS_BASE: Final[float] = P.MISS_BASE
+_MISS_PER_METRE: Final[float] = P.MISS_PER_METRE
+_BLUR_ONSET: Final[float] = P.BLUR_ONSET
+_BLUR_MISS: Final[float] = P.BLUR_MISS
+_DIST_SD_0: Final[float] = P.DIST_SD[0]
+_DIST_SD_1: Final[float] = P.DIST_SD[1]
+_DIST_SD_2: Final[float] = P.DIST_SD[2]
+_HEADING_SD_0: Final[float] = P.HEADING_SD[0]
+_HEADING_SD_1: Final[float] = P.HEADING_SD[1]
+_IR_RANGE: Final[float] = P.IR_RANGE
+_IR_SD: Final[float] = P.IR_SD
+_BALL_R2: Final[float] = BALL_RADIUS * BALL_RADIUS
+_atan2: Final = math.atan2  # no C counterpart in mypyc: a Python call, from a C static
+_hypot: Final = math.hypot
+_CHIN_BLIND_TILT: Final[float] = P.CHIN_BLIND_TILT
+_CHIN_BLIND_RANGE: Final[float] = P.CHIN_BLIND_RANGE
+_GOAL_SIGHT: Final[float] = P.GOAL_SIGHT
+_N_GOAL_RAYS: Final[int] = P.GOAL_RAYS
 
 
 def _goal_rays(hfov: float) -> tuple[float, ...]:
@@ -109,10 +116,10 @@ def _goal_rays(hfov: float) -> tuple[float, ...]:
     return tuple((i / (_N_GOAL_RAYS - 1) - 0.5) * hfov for i in range(_N_GOAL_RAYS))
 
 
-_GOAL_RAYS = _goal_rays(HFOV)
+_GOAL_RAYS: Final[tuple[float, ...]] = _goal_rays(HFOV)
 # NamedTuples built in the frame loop: tuple.__new__(Cls, fields) makes the same tuple as
 # Cls(*fields) without the Python-level __new__ that namedtuple generates (all fields given).
-_new = tuple.__new__
+_new: Final = tuple.__new__
 
 
 def see_ball(eye: Eye, bx: float, by: float, rng: Noise) -> Optional[BallSighting]:
@@ -180,8 +187,8 @@ def see_robots(eye: Eye, others: Sequence[Eye], rng: Noise) -> tuple[RobotSighti
     return tuple(out)
 
 
-ROBOT_IR_RADIUS = 0.12  # m: a robot's body as the infrared beam sees it
-_ROBOT_R2 = ROBOT_IR_RADIUS * ROBOT_IR_RADIUS
+ROBOT_IR_RADIUS: Final[float] = 0.12  # m: a robot's body as the infrared beam sees it
+_ROBOT_R2: Final[float] = ROBOT_IR_RADIUS * ROBOT_IR_RADIUS
 
 
 class FieldGeometry(NamedTuple):
@@ -206,11 +213,11 @@ def infrared_at(eye: Eye, others: Sequence[Eye], bx: float, by: float,
     through a goal mouth the ray meets the goal's back."""
     ox, oy = eye.cam_x, eye.cam_y
     a = eye.heading + eye.pan
-    dx, dy = _cos(a), _sin(a)
+    dx, dy = math.cos(a), math.sin(a)
     t = _IR_RANGE  # the nearest hit so far
     tilt = eye.tilt
     if tilt < -0.05:  # pointing down: the beam meets the carpet
-        carpet = eye.cam_z / _tan(-tilt)
+        carpet = eye.cam_z / math.tan(-tilt)
         if carpet < t:
             t = carpet
     half_l, half_w, half_goal, goal_depth, walls = field
@@ -239,7 +246,7 @@ def infrared_at(eye: Eye, others: Sequence[Eye], bx: float, by: float,
         b = fx * dx + fy * dy
         disc = b * b - (fx * fx + fy * fy - _ROBOT_R2)
         if disc >= 0.0:
-            hit = -b - _sqrt(disc)
+            hit = -b - math.sqrt(disc)
             if 0.0 <= hit < t:
                 t = hit
     if not eye.held:
@@ -247,7 +254,7 @@ def infrared_at(eye: Eye, others: Sequence[Eye], bx: float, by: float,
         b = fx * dx + fy * dy
         disc = b * b - (fx * fx + fy * fy - _BALL_R2)
         if disc >= 0.0:
-            hit = -b - _sqrt(disc)
+            hit = -b - math.sqrt(disc)
             if 0.0 <= hit < t:
                 t = hit
     t += rng.normal() * _IR_SD
@@ -274,7 +281,7 @@ def goal_fill(eye: Eye, field: FieldGeometry) -> float:
     hits = 0
     for offset in rays:
         a = heading + offset
-        dx, dy = _cos(a), _sin(a)
+        dx, dy = math.cos(a), math.sin(a)
         best = _GOAL_SIGHT
         coloured = False
         if dx * side > 1e-9:  # toward the goal end: the back wall, or the field wall beside the mouth

@@ -40,7 +40,7 @@ from __future__ import annotations
 import math
 import random
 from collections.abc import Callable, Mapping, Sequence
-from typing import Any, ClassVar, Optional, Protocol
+from typing import Any, ClassVar, Final, Optional, Protocol
 
 from mypy_extensions import mypyc_attr
 
@@ -55,13 +55,15 @@ from .noise import Noise
 __all__ = ["Controller", "Referee", "SimulatedRobot", "World", "approach", "localisation"]
 
 _DEFAULT_SPEC = FieldSpec()
-_KEEP = ers7.POSE_ERROR_KEEP
-_POSE_KICK_XY = ers7.POSE_SD_XY * math.sqrt(1 - _KEEP * _KEEP)  # keeps the error's sd stationary
-_POSE_KICK_THETA = ers7.POSE_SD_THETA * math.sqrt(1 - _KEEP * _KEEP)
-_POSE_SD_XY, _POSE_SD_THETA = ers7.POSE_SD_XY, ers7.POSE_SD_THETA
+# Final: compiled, these are C constants rather than module-dictionary lookups.
+_KEEP: Final = ers7.POSE_ERROR_KEEP
+_POSE_KICK_XY: Final = ers7.POSE_SD_XY * math.sqrt(1 - _KEEP * _KEEP)  # keeps the error's sd stationary
+_POSE_KICK_THETA: Final = ers7.POSE_SD_THETA * math.sqrt(1 - _KEEP * _KEEP)
+_POSE_SD_XY: Final = ers7.POSE_SD_XY
+_POSE_SD_THETA: Final = ers7.POSE_SD_THETA
 # NamedTuples built in the frame loop: tuple.__new__(Cls, fields) makes the same tuple as
 # Cls(*fields) without the Python-level __new__ that namedtuple generates (all fields given).
-_new = tuple.__new__
+_new: Final = tuple.__new__
 
 
 def localisation(x: float, y: float, a: float, error: list[float], normal: Callable[[], float]) -> Pose:
@@ -330,14 +332,16 @@ class World:
         self.events = []
         radio = self.radio
         given = commands or {}
-        controllers, issued, sense = self.controllers, self.commands, self._sense
+        controllers, issued = self.controllers, self.commands
         robots = self.robots
         eyes = [r.eye for r in robots] if controllers else []
         for index, robot in enumerate(robots):
             number = robot.number
             controller = controllers.get(number)
             if controller is not None:
-                command: Optional[Command] = controller.step(sense(robot, index, eyes))
+                # self._sense(...), not a bound method held in a local: compiled, that is a
+                # direct call rather than a Python-level call through the method's wrapper.
+                command: Optional[Command] = controller.step(self._sense(robot, index, eyes))
                 if radio is not None:
                     for payload, size in controller.radio_out:
                         radio.send(number, payload, frame, size)

@@ -37,34 +37,41 @@ TURN_AFTER = 30  # frames of scanning before the body turns too
 SEARCH_TURN = 1.2  # rad/s
 ROAM_AFTER = TURN_AFTER + 180  # frames: after a full turn without the ball, walk to the centre
 ROAM_FRAMES = 90  # frames of walking before turning on the spot again
+_SLOWDOWN_SPAN = SLOWDOWN_DISTANCE - STOP_DISTANCE
 
 
 def look_at_ball(command: Command, percept: Percept) -> None:
     """Point the head at the world model's ball."""
     ball = percept.ball
     limits = command.limits
-    ahead = max(ball.x - limits.camera_forward, 0.02)
-    tilt = -math.atan2(limits.camera_height - BALL_RADIUS, math.hypot(ahead, ball.y))
-    pan = math.atan2(ball.y, ahead)
-    command.head(pan, tilt)
+    ahead = ball.x - limits.camera_forward
+    if ahead < 0.02:  # max(ahead, 0.02) without the call (a NaN stays NaN, as with max)
+        ahead = 0.02
+    y = ball.y
+    tilt = -math.atan2(limits.camera_height - BALL_RADIUS, math.hypot(ahead, y))
+    command.head(math.atan2(y, ahead), tilt)
 
 
 class ChaseBall(Skill):
     """Walk to the ball and stand in front of it, head on the ball."""
 
     def decideNextAction(self) -> Optional[Action]:
-        percept = self.frame.percept
-        command = self.frame.command
-        ball = percept.ball
+        frame = self.frame
+        percept, command = frame.percept, frame.command
         look_at_ball(command, percept)
-        limits = command.limits
-        turn = ball.heading * TURN_ADJUSTMENT
-        if ball.distance < STOP_DISTANCE:
-            command.walk(0.0, 0.0, turn if abs(ball.heading) > 0.2 else 0.0)
+        ball = percept.ball
+        heading, distance = ball.heading, ball.distance
+        turn = heading * TURN_ADJUSTMENT
+        if distance < STOP_DISTANCE:
+            command.walk(0.0, 0.0, turn if abs(heading) > 0.2 else 0.0)
             return None
-        scale = min(1.0, (ball.distance - STOP_DISTANCE) / (SLOWDOWN_DISTANCE - STOP_DISTANCE))
-        forward = limits.max_forward * max(0.15, scale) * max(0.0, math.cos(ball.heading)) ** 2
-        command.walk(forward, 0.0, turn)
+        # max(0.15, min(1.0, scale)) and max(0.0, cos) as comparisons: the same values (NaN
+        # included: min(1.0, nan) is 1.0), without three builtin calls per frame.
+        scale = (distance - STOP_DISTANCE) / _SLOWDOWN_SPAN
+        scale = 1.0 if not scale < 1.0 else scale if scale > 0.15 else 0.15
+        ahead = math.cos(heading)
+        ahead = ahead if ahead > 0.0 else 0.0
+        command.walk(command.limits.max_forward * scale * ahead ** 2, 0.0, turn)
         return None
 
 

@@ -19,8 +19,8 @@ most likely moved too.
 from __future__ import annotations
 
 import math
-from operator import itemgetter
-from typing import NamedTuple, Optional
+from operator import attrgetter, itemgetter
+from typing import Final, NamedTuple, Optional
 
 from .contract import NO_BALL, BallPercept, Percept, Pose, RadioMessage, RobotSeen
 from .radio_keys import WORLD_MODEL as WM_KEY
@@ -35,33 +35,62 @@ __all__ = [
     "WorldModel",
 ]
 
-BALL_CONFIDENCE_TAU = 1.5  # s: unseen-ball confidence falls to 1/e in 1.5 s (~1 s half-life)
-SHARED_BALL_MARGIN = 0.1  # a teammate's ball must be this much more confident to win
-SHARED_BALL_TRUST = 0.9  # a shared ball counts a little less than our own sighting
-BALL_PROCESS_NOISE = 0.05  # m^2/s: how fast the unseen ball's variance grows
-BALL_VELOCITY_GAIN = 0.08  # alpha-beta filter's beta: velocity follows position errors slowly
-BALL_VELOCITY_TAU = 0.8  # s: an unseen ball's estimated velocity dies away (it rolls to a stop)
-BALL_REINIT_GATE = 0.5  # m: a sighting this far (and 3 sigma) from the estimate restarts it
-BALL_MAX_SPEED = 3.0  # m/s: faster estimates are noise
-OBSTACLE_CONFIDENCE_TAU = 2.0  # s, for remembered robots
-OBSTACLE_GATE = 0.4  # m: a sighting this close to a fresh track updates it
-OBSTACLE_SPEED = 0.4  # m/s: the gate grows by this per second a track goes unseen (a robot
+BALL_CONFIDENCE_TAU: Final = 1.5  # s: unseen-ball confidence falls to 1/e in 1.5 s (~1 s half-life)
+SHARED_BALL_MARGIN: Final = 0.1  # a teammate's ball must be this much more confident to win
+SHARED_BALL_TRUST: Final = 0.9  # a shared ball counts a little less than our own sighting
+BALL_PROCESS_NOISE: Final = 0.05  # m^2/s: how fast the unseen ball's variance grows
+BALL_VELOCITY_GAIN: Final = 0.08  # alpha-beta filter's beta: velocity follows position errors slowly
+BALL_VELOCITY_TAU: Final = 0.8  # s: an unseen ball's estimated velocity dies away (it rolls to a stop)
+BALL_REINIT_GATE: Final = 0.5  # m: a sighting this far (and 3 sigma) from the estimate restarts it
+BALL_MAX_SPEED: Final = 3.0  # m/s: faster estimates are noise
+OBSTACLE_CONFIDENCE_TAU: Final = 2.0  # s, for remembered robots
+OBSTACLE_GATE: Final = 0.4  # m: a sighting this close to a fresh track updates it
+OBSTACLE_SPEED: Final = 0.4  # m/s: the gate grows by this per second a track goes unseen (a robot
 # walks at most 0.34 m/s, issue 3, so a robot seen again later is matched to its old track)
-OBSTACLE_GATE_MAX = 1.2  # m: the gate stops growing here
-SHARED_OPPONENT_GATE = 0.7  # m: a teammate's estimate of a robot comes with its own pose and
+OBSTACLE_GATE_MAX: Final = 1.2  # m: the gate stops growing here
+SHARED_OPPONENT_GATE: Final = 0.7  # m: a teammate's estimate of a robot comes with its own pose and
 # sighting errors (each ~0.1-0.2 m at 2 m) besides ours, so it is matched more loosely
-SHARED_OPPONENTS = 2  # opponents a report carries
-SHARED_OPPONENT_TRUST = 0.8  # a teammate's opponent counts a little less than our own sighting
-KIDNAP_DISTANCE = 0.5  # m: a self-pose jump this far beyond odometry in one frame means "carried"
-_TRACK_DROP = 0.05  # an opponent track this unsure is forgotten
+SHARED_OPPONENTS: Final = 2  # opponents a report carries
+SHARED_OPPONENT_TRUST: Final = 0.8  # a teammate's opponent counts a little less than our own sighting
+KIDNAP_DISTANCE: Final = 0.5  # m: a self-pose jump this far beyond odometry in one frame means "carried"
+_TRACK_DROP: Final = 0.05  # an opponent track this unsure is forgotten
 
-_INF = math.inf
-_PI = math.pi
-_TWO_PI = 2 * math.pi
-_BY_DISTANCE = itemgetter(3)  # RobotSeen.distance
+_INF: Final = math.inf
+_PI: Final = math.pi
+_TWO_PI: Final = 2 * math.pi
+_BY_DISTANCE: Final = itemgetter(3)  # RobotSeen.distance
+_BY_CONF: Final = attrgetter("conf")  # _Track.conf
 # NamedTuples built in the frame loop: tuple.__new__(Cls, fields) makes the same tuple as
 # Cls(*fields) without the Python-level __new__ that namedtuple generates (all fields given).
-_new = tuple.__new__
+_new: Final = tuple.__new__
+# math.hypot and math.atan2 have no C counterpart in mypyc: held in Final names, a compiled
+# call skips the lookup of the math module's attribute (math.cos, sin, exp are C calls).
+_hypot: Final = math.hypot
+_atan2: Final = math.atan2
+
+
+def round_to(x: float, digits: int) -> float:
+    """``round(x, digits)`` for 0 <= digits <= 15, bit for bit, at a fraction of its cost.
+
+    The builtin goes through a decimal string (dtoa) and back. Here ``p = x * 10**digits``
+    is rounded to the nearest integer ``n`` and ``n / 10**digits`` is, by IEEE division,
+    the double nearest that decimal, as the builtin's is. The product's own rounding can
+    only move it onto a half-way point, never across one (half-way points are doubles
+    below 2**52), so a product exactly half-way, or too large, or not finite, is left to
+    the builtin. A zero keeps the sign of ``x`` (``round(-0.0001, 3)`` is ``-0.0``).
+    """
+    scale = 1000.0 if digits == 3 else 100.0 if digits == 2 else 10.0 ** digits
+    p = x * scale
+    if not -1e15 < p < 1e15:  # also NaN
+        return round(x, digits)
+    f = math.floor(p)
+    d = p - f  # exact below 2**52
+    if d == 0.5:
+        return round(x, digits)
+    n = f + 1.0 if d > 0.5 else float(f)
+    if n == 0.0:
+        return math.copysign(0.0, x)
+    return n / scale
 
 
 class BallSighting(NamedTuple):
@@ -143,13 +172,17 @@ class WorldModel:
         p = self._pose
         if self._conf > 0:
             fx, fy = self._ball_field()
-            bx, by = round(fx, 3), round(fy, 3)
+            bx, by = round_to(fx, 3), round_to(fy, 3)
         else:
             bx = by = 0.0
-        out = [round(p.x, 3), round(p.y, 3), round(p.theta, 3), bx, by, round(self._conf, 3), frame]
-        if self._opponents:
-            for t in sorted(self._opponents, key=lambda t: -t.conf)[:SHARED_OPPONENTS]:
-                out += [round(t.x, 2), round(t.y, 2), round(t.conf, 2)]
+        out = [round_to(p.x, 3), round_to(p.y, 3), round_to(p.theta, 3), bx, by, round_to(self._conf, 3),
+               frame]
+        tracks = self._opponents
+        if tracks:
+            if len(tracks) > 1:  # most confident first; a stable sort keeps ties in track order
+                tracks = sorted(tracks, key=_BY_CONF, reverse=True)[:SHARED_OPPONENTS]
+            for t in tracks:
+                out += [round_to(t.x, 2), round_to(t.y, 2), round_to(t.conf, 2)]
         return {WM_KEY: out}
 
     # ----- the per-frame update ----------------------------------------------------------
@@ -169,7 +202,7 @@ class WorldModel:
         pose = s.pose
         if not first and abs(pose.x - previous.x) + abs(pose.y - previous.y) > KIDNAP_DISTANCE:
             odometry = s.odometry
-            if math.hypot(pose.x - previous.x, pose.y - previous.y) > KIDNAP_DISTANCE + math.hypot(
+            if _hypot(pose.x - previous.x, pose.y - previous.y) > KIDNAP_DISTANCE + _hypot(
                     odometry[0], odometry[1]):
                 self.forget(s.frame)
         ball_keep, velocity_keep, track_keep = _DECAYS.get(dt) or _decays(dt)
@@ -237,7 +270,7 @@ class WorldModel:
             if dt > 0:
                 g = BALL_VELOCITY_GAIN * k / dt
                 vx, vy = self._vx + g * ex, self._vy + g * ey
-                speed = math.hypot(vx, vy)
+                speed = _hypot(vx, vy)
                 if speed > BALL_MAX_SPEED:
                     vx, vy = vx * BALL_MAX_SPEED / speed, vy * BALL_MAX_SPEED / speed
                 self._vx, self._vy = vx, vy
@@ -287,7 +320,7 @@ class WorldModel:
         best = None
         best_d = _INF
         for t in self._opponents:
-            gap = math.hypot(t.x - fx, t.y - fy)
+            gap = _hypot(t.x - fx, t.y - fy)
             if gap < best_d and gap < t.gate(when, SHARED_OPPONENT_GATE):
                 best, best_d = t, gap
         if best is None:
@@ -322,7 +355,7 @@ class WorldModel:
             for t in tracks:
                 if t.time == now:
                     continue  # taken by another robot seen this frame
-                gap = math.hypot(t.x - fx, t.y - fy)
+                gap = _hypot(t.x - fx, t.y - fy)
                 if gap < best_d and gap < t.gate(now):
                     best, best_d = t, gap
             if best is None:
@@ -333,7 +366,7 @@ class WorldModel:
         if seen and len(tracks) > seen:
             fresh = [t for t in tracks if t.time == now]
             for t in tracks:
-                if t.time != now and any(math.hypot(t.x - f.x, t.y - f.y) < OBSTACLE_GATE for f in fresh):
+                if t.time != now and any(_hypot(t.x - f.x, t.y - f.y) < OBSTACLE_GATE for f in fresh):
                     t.conf = 0.0  # a ghost of a robot seen elsewhere now
                     stale = True
         if stale:
@@ -349,7 +382,7 @@ class WorldModel:
         if self._conf <= 0.0 or self._var == _INF:
             return NO_BALL
         x, y = self._bx, self._by
-        return _new(BallPercept, (self._seen, math.hypot(x, y), math.atan2(y, x), x, y, self._vx,
+        return _new(BallPercept, (self._seen, _hypot(x, y), _atan2(y, x), x, y, self._vx,
                                   self._vy, self._conf, px + c * x - s * y, py + s * x + c * y))
 
     def _teammate_list(self, px: float, py: float, theta: float, now: float) -> tuple[RobotSeen, ...]:
@@ -374,12 +407,12 @@ def _seen(number: int, x: float, y: float, conf: float, px: float, py: float,
           theta: float) -> RobotSeen:
     """Robot ``number`` at field (x, y) as seen from the pose (px, py, theta)."""
     dx, dy = x - px, y - py
-    heading = math.atan2(dy, dx) - theta
+    heading = _atan2(dy, dx) - theta
     heading = (heading + _PI) % _TWO_PI - _PI
-    return _new(RobotSeen, (number, x, y, math.hypot(dx, dy), heading, conf))
+    return _new(RobotSeen, (number, x, y, _hypot(dx, dy), heading, conf))
 
 
-_DECAYS: dict[float, tuple[float, float, float]] = {}
+_DECAYS: Final[dict[float, tuple[float, float, float]]] = {}
 
 
 def _decays(dt: float) -> tuple[float, float, float]:

@@ -9,10 +9,10 @@ walk command ramps under acceleration limits and slips by a little noise each fr
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
-from typing import Any, Optional
+from typing import Any, Final, Optional
 
 import pymunk
+from pymunk._chipmunk_cffi import lib as _cp
 
 from skills.contract import ERS7, FRAME_TIME, Command, RobotLimits
 
@@ -22,21 +22,32 @@ from . import params as P
 
 __all__ = ["SimRobot"]
 
-_cos, _sin = math.cos, math.sin
-_SLIP_SD = P.SLIP_SD
-_TURN_DRIFT_SD = P.TURN_DRIFT_SD
-_ODOMETRY_SD = P.ODOMETRY_SD
-_MOUTH_BLOCKED = P.MOUTH_BLOCKED
-_ACCEL_FORWARD, _ACCEL_LEFT, _ACCEL_TURN = P.ACCEL_FORWARD, P.ACCEL_LEFT, P.ACCEL_TURN
-_HEAD_SPEED, _MOUTH_SPEED = P.HEAD_SPEED, P.MOUTH_SPEED
-_TRACTION_FORCE, _SUBSTEPS, _STEP_PERIOD = P.TRACTION_FORCE, P.SUBSTEPS, P.STEP_PERIOD
-_GRAB_TILT, _GRAB_MOUTH_MIN = P.GRAB_TILT, P.GRAB_MOUTH_MIN
-# pymunk's property setters, called directly: assigning the attribute goes through pymunk's
-# Python-level __setattr__ wrapper first, which costs as much as the setter itself.
-_set_velocity: Callable[[pymunk.Body, tuple[float, float]], None] = (
-    pymunk.Body.velocity.fset)  # type: ignore[attr-defined]
-_set_angular_velocity: Callable[[pymunk.Body, float], None] = (
-    pymunk.Body.angular_velocity.fset)  # type: ignore[attr-defined]
+# Final: compiled code reads these as C constants, not module-dictionary lookups (and
+# math.cos/math.sin, called by that name, are the C library's functions; see sim.camera).
+_SLIP_SD: Final = P.SLIP_SD
+_TURN_DRIFT_SD: Final = P.TURN_DRIFT_SD
+_ODOMETRY_SD: Final = P.ODOMETRY_SD
+_MOUTH_BLOCKED: Final = P.MOUTH_BLOCKED
+_ACCEL_FORWARD: Final = P.ACCEL_FORWARD
+_ACCEL_LEFT: Final = P.ACCEL_LEFT
+_ACCEL_TURN: Final = P.ACCEL_TURN
+_HEAD_SPEED: Final = P.HEAD_SPEED
+_MOUTH_SPEED: Final = P.MOUTH_SPEED
+_TRACTION_FORCE: Final = P.TRACTION_FORCE
+_SUBSTEPS: Final = P.SUBSTEPS
+_STEP_PERIOD: Final = P.STEP_PERIOD
+_GRAB_TILT: Final = P.GRAB_TILT
+_GRAB_MOUTH_MIN: Final = P.GRAB_MOUTH_MIN
+# The frame loop's reads and writes of the bodies go to Chipmunk directly, as pymunk's own
+# properties do (``lib.cpBodySetVelocity(self._body, vel)``) but without their Python frame;
+# pymunk's ``position`` getter also wraps the C struct in a Vec2d (a NamedTuple, through its
+# Python-level __new__), four times the cost of the C call. pymunk 7's cffi module.
+_set_velocity: Final = _cp.cpBodySetVelocity
+_set_angular_velocity: Final = _cp.cpBodySetAngularVelocity
+_get_position: Final = _cp.cpBodyGetPosition
+_get_angle: Final = _cp.cpBodyGetAngle
+_get_angular_velocity: Final = _cp.cpBodyGetAngularVelocity
+_get_impulse: Final = _cp.cpConstraintGetImpulse
 
 
 class SimRobot(SimulatedRobot):
@@ -45,9 +56,9 @@ class SimRobot(SimulatedRobot):
     # Slots: the frame loop reads and writes these attributes many times a frame, and a
     # slot is faster than an instance dict of this many keys.
     __slots__ = (
-        "_pan_target", "_tilt_target", "body", "cam_forward", "control", "gear", "group", "half",
-        "hold_filter", "hold_y", "pivot", "shape", "space", "special_cw", "special_frame", "special_phase",
-        "v_forward", "v_left", "v_turn",
+        "_cp_body", "_cp_control", "_cp_pivot", "_pan_target", "_tilt_target", "body", "cam_forward",
+        "control", "gear", "group", "half", "hold_filter", "hold_y", "pivot", "shape", "space",
+        "special_cw", "special_frame", "special_phase", "v_forward", "v_left", "v_turn",
     )
 
     def __init__(
@@ -78,6 +89,9 @@ class SimRobot(SimulatedRobot):
         gear.max_bias = 0
         gear.max_force = P.TURN_TORQUE
         space.add(body, shape, control, pivot, gear)
+        self._cp_body: object = body._body  # the Chipmunk structs, for the frame loop's direct calls
+        self._cp_control: object = control._body
+        self._cp_pivot: object = pivot._constraint
         self.space = space
         self.hold_filter = pymunk.ShapeFilter(group=self.group)
         self.hold_y = 0.0
@@ -120,17 +134,20 @@ class SimRobot(SimulatedRobot):
 
     def sync(self) -> None:
         """Read the body's pose and turn rate from pymunk once per frame (reads are slow)."""
-        body = self.body
-        p = body.position
-        x = self.x = p.x
-        y = self.y = p.y
-        a = self.a = body.angle
-        c = self.c = _cos(a)
-        s = self.s = _sin(a)
+        cp_body = self._cp_body
+        p = _get_position(cp_body)
+        # Chipmunk's values are untyped (cffi): the annotations make these C doubles.
+        x: float = p.x
+        y: float = p.y
+        a: float = _get_angle(cp_body)
+        self.x, self.y, self.a = x, y, a
+        c = self.c = math.cos(a)
+        s = self.s = math.sin(a)
         forward = self.cam_forward
         self.cam_x = x + forward * c  # the head camera
         self.cam_y = y + forward * s
-        self.w = body.angular_velocity
+        w: float = _get_angular_velocity(cp_body)
+        self.w = w
 
     # ----- the referee ---------------------------------------------------------------------
     def take_ball(self, ball: Any, ban_frames: int) -> None:
@@ -179,7 +196,7 @@ class SimRobot(SimulatedRobot):
         vt = self.v_turn = turn if vt == turn else approach(vt, turn, _ACCEL_TURN * dt)
         c, s = self.c, self.s
         # The control body's position is irrelevant: both joints act on velocities only.
-        control = self.control
+        control = self._cp_control
         _set_velocity(control, (c * vf - s * vl, s * vf + c * vl))
         _set_angular_velocity(control, vt)
         # Head and mouth move toward their targets at their joint speeds.
@@ -200,7 +217,8 @@ class SimRobot(SimulatedRobot):
         """Leg load, walk phase, odometry, holding and the special action's progress."""
         self.sync()
         self.frames += 1
-        load = abs(self.pivot.impulse) / (_TRACTION_FORCE * dt / _SUBSTEPS)
+        impulse: float = _get_impulse(self._cp_pivot)
+        load = abs(impulse) / (_TRACTION_FORCE * dt / _SUBSTEPS)
         self.leg_load = load if load < 1.0 else 1.0
         vf, vl, vt = self.v_forward, self.v_left, self.v_turn
         if vf or vl or vt:  # walking

@@ -9,9 +9,10 @@ same run, bit for bit.
 
 from __future__ import annotations
 
-from typing import Any, ClassVar
+from typing import Any, ClassVar, Final
 
 import pymunk
+from pymunk._chipmunk_cffi import lib as _cp
 
 from skills.contract import FRAME_TIME, RobotLimits
 
@@ -25,6 +26,9 @@ from .body import SimRobot
 __all__ = ["Field2D", "FieldSpec"]
 
 _DEFAULT_SPEC = FieldSpec()
+# The ball's state read from Chipmunk directly (pymunk's getters wrap each in a Vec2d).
+_get_position: Final = _cp.cpBodyGetPosition
+_get_velocity: Final = _cp.cpBodyGetVelocity
 
 
 class Field2D(World):
@@ -52,6 +56,7 @@ class Field2D(World):
         roll.max_bias = 0
         roll.max_force = P.BALL_MASS * P.ROLL_DECEL
         space.add(ball, shape, roll)
+        self._cp_ball: object = ball._body
         space.damping = P.BALL_DAMPING  # drag; negligible for robots, which their paws drive
         if referee is not None:
             referee.attach(self)
@@ -95,8 +100,13 @@ class Field2D(World):
     @property
     def ball_state(self) -> tuple[float, float, float, float]:
         """Ball (x, y, vx, vy) now."""
-        p, v = self.ball.position, self.ball.velocity
-        return p.x, p.y, v.x, v.y
+        cp_ball = self._cp_ball
+        p, v = _get_position(cp_ball), _get_velocity(cp_ball)
+        x: float = p.x
+        y: float = p.y
+        vx: float = v.x
+        vy: float = v.y
+        return x, y, vx, vy
 
     def _infrared(self, robot: SimulatedRobot, eye: Eye, others: list[Eye], rng: Noise) -> float:
         return infrared_at(eye, others, self.bx, self.by, self.geometry, rng)
@@ -109,7 +119,10 @@ class Field2D(World):
         ball = self.ball
         for robot in self.bodies:
             robot.after_physics(ball, FRAME_TIME)
-        self.bx, self.by = ball.position
+        p = _get_position(self._cp_ball)
+        bx: float = p.x
+        by: float = p.y
+        self.bx, self.by = bx, by
 
     def physics_only(self, frames: int) -> None:
         """Step just the physics, as a baseline (no sensing, no behaviour, no referee)."""
