@@ -29,7 +29,7 @@ from pathlib import Path
 from typing import IO, Any, Optional, Union
 
 from actionkit import TraceEvent
-from actionkit.report import defined_actions
+from actionkit import defined_actions
 from skills.contract import FRAME_RATE
 
 from . import ers7
