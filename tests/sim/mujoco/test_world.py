@@ -1,9 +1,13 @@
 """MujocoWorld offers Field2D's interface: robots, sensing, special actions, falls, the ball, the CLI."""
 
 import math
+import subprocess
+import sys
+from pathlib import Path
 
 import pytest
 
+import sim.mujoco
 from sim.camera import Eye
 from sim.cli import main
 from sim.field2d import SimRobot
@@ -69,6 +73,21 @@ def test_the_camera_reads_the_head_s_real_pose_and_no_field2d_robot():
         robot.cam_x, robot.cam_y, robot.cam_z, robot.pan, robot.tilt)
     assert eye.cam_z < 0.5 and eye.spin == robot.w + robot.pan_rate  # read from the physics
     assert not any(isinstance(value, SimRobot) for value in vars(robot).values())
+
+
+def test_a_mujoco_game_imports_nothing_of_field2d_nor_pymunk():
+    # In a fresh process: this suite's other tests load field2d into this one.
+    code = ("import sys; from sim.runner import build_world, load_player, play; "
+            "p = load_player('players.ball_chaser'); "
+            "play(build_world(p, 2, p, 1, sim='mujoco', seed=1), 1.0); "
+            "bad = sorted(m for m in sys.modules if m.startswith(('sim.field2d', 'pymunk'))); print(bad); "
+            "sys.exit(bool(bad))")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120,
+                          cwd=Path(__file__).resolve().parents[3])
+    assert done.returncode == 0, done.stdout + done.stderr
+    for source in (Path(sim.mujoco.__file__).parent).glob("*.py"):  # and no module of it names field2d
+        assert "field2d" not in "".join(line for line in source.read_text().splitlines(True)
+                                        if line.startswith(("import ", "from "))), source
 
 
 @pytest.mark.parametrize("name", SPECIAL_ACTIONS)
