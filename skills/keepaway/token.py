@@ -11,7 +11,7 @@ grows by one at every hand-over, so stale copies are recognised:
   token);
 - a robot that receives a token newer than any it has seen becomes attacker and
   acknowledges; duplicates are acknowledged again and otherwise ignored;
-- the attacker announces ``HOLDER(seq)`` every ``HEARTBEAT_FRAMES``; a robot that believes it
+- the attacker announces ``HOLDER(seq)`` every ``heartbeat_frames``; a robot that believes it
   is attacker and hears a holder with a higher sequence number yields (cannot happen
   unless a robot restarts, but it bounds any double-attacker state to one message).
 
@@ -20,6 +20,9 @@ short"); there are never two attackers. Messages are small JSON values keyed by
 ``skills.radio_keys``: ``{TOKEN: [seq, to]}``, ``{ACK: seq}``, ``{REQUEST: seq}``,
 ``{HOLDER: seq}``. The logic is plain code, testable without a simulator
 (``tests/skills/keepaway/test_token.py``).
+
+The tuned values are :data:`TOKEN_PROTOCOL` (:class:`TokenProtocolParams`), read when used,
+so a hot reload of an edited value takes effect at once.
 """
 
 from __future__ import annotations
@@ -30,10 +33,18 @@ from typing import Any, Optional
 
 from ..radio_keys import ACK, HOLDER, REQUEST, TOKEN, TOKEN_KEYS
 
-__all__ = ["HEARTBEAT_FRAMES", "TokenAgent", "token_messages"]
+__all__ = ["TOKEN_PROTOCOL", "TokenAgent", "TokenProtocolParams", "token_messages"]
 
-HEARTBEAT_FRAMES = 5  # frames between the attacker's HOLDER announcements
-REQUEST_EVERY = 5  # frames between repeated token requests from one supporter
+
+@dataclass(frozen=True)
+class TokenProtocolParams:
+    """How often the protocol repeats itself (:class:`TokenAgent`)."""
+
+    heartbeat_frames: int = 5  # frames between the attacker's HOLDER announcements
+    request_every: int = 5  # frames between repeated token requests from one supporter
+
+
+TOKEN_PROTOCOL = TokenProtocolParams()
 
 
 @dataclass
@@ -48,7 +59,7 @@ class TokenAgent:
     requests: set[int] = field(default_factory=set)  # who asked for the token (attacker side)
     _outbox: list[Any] = field(default_factory=list)
     _frame: int = 0
-    _last_request: int = -REQUEST_EVERY
+    _last_request: int = field(default_factory=lambda: -TOKEN_PROTOCOL.request_every)
 
     @classmethod
     def starting(cls, number: int, first_holder: int) -> TokenAgent:
@@ -98,7 +109,7 @@ class TokenAgent:
 
     def request(self) -> None:
         """As a supporter, ask the attacker for the token (rate-limited)."""
-        if not self.holder and self._frame - self._last_request >= REQUEST_EVERY:
+        if not self.holder and self._frame - self._last_request >= TOKEN_PROTOCOL.request_every:
             self._outbox.append({REQUEST: self.seq})
             self._last_request = self._frame
 
@@ -118,7 +129,7 @@ class TokenAgent:
         self._outbox = []
         if self.pending is not None:
             out.append({TOKEN: list(self.pending)})
-        if self.holder and self._frame % HEARTBEAT_FRAMES == 0:
+        if self.holder and self._frame % TOKEN_PROTOCOL.heartbeat_frames == 0:
             out.append({HOLDER: self.held})
         return out
 
