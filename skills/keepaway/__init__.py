@@ -6,26 +6,45 @@ ball state, ``pass_choice`` decides when and to whom a holder under pressure pas
 ``supporter`` gets open and expects passes. ``token`` is the role-switching protocol
 (plain code); ``positioning`` the supporter's places; ``passing`` pass lanes, the pass and
 the carry; ``receive`` trapping a rolling ball; ``baselines`` the keepaway benchmark's
-reference keepers and the hand-coded takers. Each role module's tuned values are one
-frozen parameter object (``ATTACKER``, ``PASS_CHOICE``, ``SUPPORTER``, ``KEEPER``).
+reference keepers and the hand-coded takers. Each module's tuned values are one frozen
+parameter object, read when used (``ATTACKER``, ``PASS_CHOICE``, ``SUPPORTER``, ``KEEPER``;
+``PASSING``, ``RECEIVE``, ``POSITIONING``, ``TOKEN_PROTOCOL``, ``BASELINES``, ``COMMON``).
 """
 
 from .attacker import ATTACKER, Attacker, AttackerParams
+from .baselines import BASELINES, BaselinesParams
+from .common import COMMON, CommonParams
 from .keeper import KEEPER, Keeper, KeeperParams
 from .pass_choice import PASS_CHOICE, PassChoiceParams
+from .passing import PASSING, PassingParams
+from .positioning import POSITIONING, PositioningParams
+from .receive import RECEIVE, ReceiveParams
 from .supporter import SUPPORTER, ExpectBallFromTeammate, Supporter, SupporterParams
+from .token import TOKEN_PROTOCOL, TokenProtocolParams
 
 __all__ = [
     "ATTACKER",
+    "BASELINES",
+    "COMMON",
     "KEEPER",
+    "PASSING",
     "PASS_CHOICE",
+    "POSITIONING",
+    "RECEIVE",
     "SUPPORTER",
+    "TOKEN_PROTOCOL",
     "Attacker",
     "AttackerParams",
+    "BaselinesParams",
+    "CommonParams",
     "ExpectBallFromTeammate",
     "Keeper",
     "KeeperParams",
     "PassChoiceParams",
+    "PassingParams",
+    "PositioningParams",
+    "ReceiveParams",
     "Supporter",
     "SupporterParams",
+    "TokenProtocolParams",
 ]

@@ -44,7 +44,8 @@ __all__ = ["ATTACKER", "AimedHold", "Attacker", "AttackerParams", "EdgeBallState
 
 @dataclass(frozen=True)
 class AttackerParams:
-    """The attacker's ball-state thresholds (:class:`Attacker`)."""
+    """The attacker's ball-state thresholds and turns (:class:`Attacker`, :class:`AimedHold`,
+    :class:`EdgeBallState`)."""
 
     panic_band: tuple[float, float] = (0.60, 0.75)  # m, opponent distance: Panic below 0.60, back above 0.75
     pass_band: tuple[float, float] = (0.95, 1.20)  # m: SmartPassing below 0.95, Normal above 1.20
@@ -53,9 +54,13 @@ class AttackerParams:
     lane_good: float = 0.2  # m of lane margin from which passes are caught ~90 % of the time (by traces) ...
     closing_lookahead: float = 1.0  # s: ... a holder in Normal passes once its best lane would fall below
     # it by then
-    edge: float = 0.45  # m from the region's edge: turn toward the middle before anything else
+    edge: float = 0.45  # m from the region's edge: turn toward the middle before anything else ...
+    edge_frames: int = 45  # ... for at most this many frames of EdgeBallState (0f65ae1)
+    edge_dead_band: float = 0.3  # rad: EdgeBallState stands still once this near facing the middle (0f65ae1)
     too_close: float = 0.6  # m: a teammate this close is too close (TeammateTooCloseState)
     trap_confidence: float = 0.3  # ball confidence from which the attacker traps it instead of searching
+    aim_gain: float = 1.5  # NormalBallState's turn gain toward the best receiver (0f65ae1) ...
+    aim_dead_band: float = 0.15  # rad: ... and the error under which it stands still (0f65ae1)
 
 
 ATTACKER = AttackerParams()
@@ -111,7 +116,7 @@ class Attacker(Skill):
             h = self.keeper.region / 2
             if self.held / FRAME_RATE >= p.pass_after or self._closing(percept):
                 self.subState = self.smart
-            elif h - max(abs(bx), abs(by)) < p.edge and self.edge.counter < 45:
+            elif h - max(abs(bx), abs(by)) < p.edge and self.edge.counter < p.edge_frames:
                 self.subState = self.edge
             elif any(t.distance < p.too_close for t in mates):
                 self.subState = self.too_close
@@ -142,6 +147,7 @@ class AimedHold(Skill):
         self.keeper = keeper
 
     def decideNextAction(self) -> Decision:
+        p = ATTACKER
         percept = self.frame.percept
         command = self.frame.command
         hold_ball(command)
@@ -151,7 +157,8 @@ class AimedHold(Skill):
             command.walk(0.0, 0.0, 0.0)
             return None
         err = wrap_angle(mate.heading)
-        command.walk(0.0, 0.0, turn_to(err, command.limits, gain=1.5) if abs(err) > 0.15 else 0.0)
+        turn = turn_to(err, command.limits, gain=p.aim_gain) if abs(err) > p.aim_dead_band else 0.0
+        command.walk(0.0, 0.0, turn)
         return None
 
 
@@ -173,5 +180,5 @@ class EdgeBallState(Skill):
         hold_ball(command)
         pose = percept.pose
         err = wrap_angle(math.atan2(-pose.y, -pose.x) - pose.theta)
-        command.walk(0.0, 0.0, turn_to(err, command.limits) if abs(err) > 0.3 else 0.0)
+        command.walk(0.0, 0.0, turn_to(err, command.limits) if abs(err) > ATTACKER.edge_dead_band else 0.0)
         return None

@@ -1,8 +1,13 @@
-"""Pieces every keepaway player uses: who is where, holding the ball, getting open, going somewhere."""
+"""Pieces every keepaway player uses: who is where, holding the ball, getting open, going somewhere.
+
+The tuned values are :data:`COMMON` (:class:`CommonParams`), read when used, so a hot reload
+of an edited value takes effect at once.
+"""
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Optional
 
 from actionkit import Decision
@@ -15,10 +20,12 @@ from ..holdturn import hold_ball
 from ..kick import HELD_BALL_AHEAD
 from ..positioning import wrap_angle
 from ..skill import Skill
-from .positioning import INSET
+from .positioning import POSITIONING
 
 __all__ = [
+    "COMMON",
     "BlockingHold",
+    "CommonParams",
     "GetOpen",
     "GoTo",
     "HoldSense",
@@ -32,23 +39,46 @@ __all__ = [
     "taker_points",
 ]
 
-KNOWN = 0.15  # confidence above which a robot in the world model is used
-HOLD_TILT = -0.9  # rad: the head is down far enough for a ball to be under the chin
-MOUTH_STILL = 0.01  # rad per frame: a mouth moving less than this has stopped
-MOUTH_ON_BALL = 0.15  # rad: a mouth stopped below this is closed, not resting on a ball
-MERGE_DISTANCE = 0.5  # m: opponent tracks nearer each other than this are taken for one robot
+
+@dataclass(frozen=True)
+class CommonParams:
+    """Who counts as known, holding the ball, going somewhere and getting open (this module)."""
+
+    known: float = 0.15  # confidence above which a robot in the world model is used
+    hold_tilt: float = -0.9  # rad: the head is down far enough for a ball to be under the chin
+    mouth_still: float = 0.01  # rad per frame: a mouth moving less than this has stopped
+    mouth_on_ball: float = 0.15  # rad: a mouth stopped below this is closed, not resting on a ball
+    merge_distance: float = 0.5  # m: opponent tracks nearer each other than this are taken for one robot
+    arrived: float = 0.08  # m: GoTo this near its target only turns to the ball (8836a11)
+    slow_within: float = 0.4  # m: GoTo slows down in proportion this near its target (0f65ae1)
+    open_grid_inset: float = 0.1  # m: GetOpen's grid sits this much farther in than the positioning
+    # inset (0f65ae1; the rest of GetOpen's values too)
+    open_ball_clear: float = 0.6  # m: a GetOpen spot nearer the ball than this ...
+    open_ruled_out: float = -9.0  # ... scores this (never chosen while another spot is clear)
+    open_safe_cap: float = 2.0  # m from the nearest taker counted (and counted with no taker known)
+    open_lane_weight: float = 0.8  # per radian of lane angle to the nearest taker ...
+    open_lane_cap: float = 1.0  # rad: ... counted up to this (and this with no taker known)
+    open_crowd_weight: float = 0.3  # per metre from the nearest teammate ...
+    open_crowd_cap: float = 1.0  # m: ... counted up to this (and this with no teammate known)
+    open_walk_cost: float = 0.25  # per metre to walk there
+    block_gain: float = 1.5  # BlockingHold's turn gain (BlockingDog, 4.3.2.7; 0f65ae1) ...
+    block_dead_band: float = 0.3  # rad: ... and the error under which it stands still (0f65ae1)
+
+
+COMMON = CommonParams()
 
 
 def taker_estimates(percept: Percept, count: int) -> list[RobotSeen]:
-    """The ``count`` most confident opponent tracks at least ``MERGE_DISTANCE`` apart.
+    """The ``count`` most confident opponent tracks at least ``merge_distance`` apart.
 
     The world model keeps a fading track where a robot was last seen beside a fresh one
     where it is now, and teammates' reports add more: a holder (head down, seeing nothing)
     counts 3-9 "opponents" against 2 takers. Lane checks against all of them see ghosts.
     """
+    p = COMMON
     chosen: list[RobotSeen] = []
-    for o in sorted((o for o in percept.opponents if o.confidence > KNOWN), key=lambda o: -o.confidence):
-        if all(math.hypot(o.x - k.x, o.y - k.y) >= MERGE_DISTANCE for k in chosen):
+    for o in sorted((o for o in percept.opponents if o.confidence > p.known), key=lambda o: -o.confidence):
+        if all(math.hypot(o.x - k.x, o.y - k.y) >= p.merge_distance for k in chosen):
             chosen.append(o)
             if len(chosen) >= count:
                 break
@@ -59,7 +89,7 @@ class HoldSense:
     """Is the ball under the chin? GrabBall's two checks (4.3.1.2), only when they mean it.
 
     The chin sensor counts at once. "Mouth short of its command" counts only once the
-    mouth has stopped moving and is open past ``MOUTH_ON_BALL``: a mouth still opening, or
+    mouth has stopped moving and is open past ``mouth_on_ball``: a mouth still opening, or
     shut, reads short of the grabbing command too, with no ball under it. Feed every frame.
     """
 
@@ -68,13 +98,14 @@ class HoldSense:
 
     def update(self, percept: Percept) -> bool:
         """This frame's answer; call once per frame."""
+        p = COMMON
         previous, self._mouth = self._mouth, percept.mouth
-        if percept.head_tilt >= HOLD_TILT:
+        if percept.head_tilt >= p.hold_tilt:
             return False
         if percept.chin:
             return True
-        stopped = previous is not None and abs(percept.mouth - previous) < MOUTH_STILL
-        return stopped and percept.mouth > MOUTH_ON_BALL and ball_under_chin(percept)
+        stopped = previous is not None and abs(percept.mouth - previous) < p.mouth_still
+        return stopped and percept.mouth > p.mouth_on_ball and ball_under_chin(percept)
 
 
 def taker_points(percept: Percept, count: int) -> list[tuple[float, float]]:
@@ -93,12 +124,12 @@ def held_ball_point(percept: Percept) -> tuple[float, float]:
 
 
 def known_teammates(percept: Percept) -> list[RobotSeen]:
-    return [t for t in percept.teammates if t.confidence > KNOWN]
+    return [t for t in percept.teammates if t.confidence > COMMON.known]
 
 
 def nearest_opponent(percept: Percept, to: Optional[tuple[float, float]] = None) -> Optional[RobotSeen]:
     """The known opponent nearest ``to`` (default: this robot)."""
-    opponents = [o for o in percept.opponents if o.confidence > KNOWN]
+    opponents = [o for o in percept.opponents if o.confidence > COMMON.known]
     if not opponents:
         return None
     if to is None:
@@ -153,10 +184,10 @@ class GoTo(Skill):
             command.walk(speed * ux, speed * uy, turn_to(math.atan2(ly, lx), limits))
             look_at_ball(command, percept)
             return None
-        if distance < 0.08:
+        if distance < COMMON.arrived:
             command.walk(0.0, 0.0, turn)
         else:
-            scale = min(1.0, distance / 0.4)
+            scale = min(1.0, distance / COMMON.slow_within)
             command.walk(limits.max_forward * scale * lx / distance,
                          limits.max_left * scale * ly / distance, turn)
         look_at_ball(command, percept)
@@ -172,7 +203,7 @@ class GetOpen(Skill):
 
     def __init__(self, region: float, name: Optional[str] = None) -> None:
         super().__init__(name)
-        h = region / 2 - INSET - 0.1
+        h = region / 2 - POSITIONING.inset - COMMON.open_grid_inset
         self.spots = [(x, y) for x in (-h, 0.0, h) for y in (-h, 0.0, h)]
         self.go = GoTo("GoOpen")
         self.subState = self.go
@@ -181,18 +212,20 @@ class GetOpen(Skill):
         percept = self.frame.percept
         ball = ball_point(percept)
         me = (percept.pose.x, percept.pose.y)
-        takers = [o for o in percept.opponents if o.confidence > KNOWN]
+        c = COMMON
+        takers = [o for o in percept.opponents if o.confidence > c.known]
         mates = known_teammates(percept)
 
         def score(p: tuple[float, float]) -> float:
             d_ball = math.hypot(p[0] - ball[0], p[1] - ball[1])
-            if d_ball < 0.6:
-                return -9.0
-            safe = min((math.hypot(p[0] - o.x, p[1] - o.y) for o in takers), default=2.0)
-            lane = min((lane_angle(ball, p, (o.x, o.y)) for o in takers), default=1.0)
-            crowd = min((math.hypot(p[0] - t.x, p[1] - t.y) for t in mates), default=2.0)
-            return (min(safe, 2.0) + 0.8 * min(lane, 1.0) + 0.3 * min(crowd, 1.0)
-                    - 0.25 * math.hypot(p[0] - me[0], p[1] - me[1]))
+            if d_ball < c.open_ball_clear:
+                return c.open_ruled_out
+            safe = min((math.hypot(p[0] - o.x, p[1] - o.y) for o in takers), default=c.open_safe_cap)
+            lane = min((lane_angle(ball, p, (o.x, o.y)) for o in takers), default=c.open_lane_cap)
+            crowd = min((math.hypot(p[0] - t.x, p[1] - t.y) for t in mates), default=c.open_crowd_cap)
+            return (min(safe, c.open_safe_cap) + c.open_lane_weight * min(lane, c.open_lane_cap)
+                    + c.open_crowd_weight * min(crowd, c.open_crowd_cap)
+                    - c.open_walk_cost * math.hypot(p[0] - me[0], p[1] - me[1]))
 
         self.go.target = max(self.spots, key=score)
         self.runSubState()
@@ -222,6 +255,8 @@ class BlockingHold(Skill):
             command.walk(0.0, 0.0, 0.0)
             return None
         away = wrap_angle(opponent.heading + math.pi)  # face away from the opponent
-        command.walk(0.0, 0.0, turn_to(away, command.limits, gain=1.5) if abs(away) > 0.3 else 0.0)
+        p = COMMON
+        turn = turn_to(away, command.limits, gain=p.block_gain) if abs(away) > p.block_dead_band else 0.0
+        command.walk(0.0, 0.0, turn)
         return None
 

@@ -61,6 +61,10 @@ class KeeperParams:
     # likely re-sent)
     reset_handover: int = 30  # frames after a reset in which an attacker other than the first keeper
     # hands the token to it (it starts at the ball; tokens in flight at the reset land late)
+    request_confidence: float = 0.4  # ball confidence under which a supporter does not ask for the token
+    # (0f65ae1)
+    default_region: float = 3.0  # m: the keepaway tasks' square (sim.task.KEEPAWAY_REGION), for a robot
+    # told no region
 
 
 KEEPER = KeeperParams()
@@ -72,7 +76,7 @@ class Keeper(Skill):
     def __init__(self, info: RobotInfo) -> None:
         super().__init__()
         self.number = info.number
-        self.region = info.region or 3.0
+        self.region = info.region or KEEPER.default_region
         self.keepers = [n for n in range(1, info.team_size + 1)]
         self.taker_count = max(1, info.team_size - 1)  # the keepaway tasks: 2 v 1 and 3 v 2 (issue 6)
         self.token = TokenAgent.starting(self.number, first_holder=self.keepers[0])
@@ -206,12 +210,13 @@ class Keeper(Skill):
 
     def _maybe_request(self, percept: Percept) -> None:
         """Ask for the token while this robot would reach the loose ball first, by a margin."""
-        if percept.ball.confidence < 0.4 or percept.frame - self._passed_at < KEEPER.after_pass:
+        p = KEEPER
+        if percept.ball.confidence < p.request_confidence or percept.frame - self._passed_at < p.after_pass:
             self._near_loose = 0  # unsure, or our own pass is on its way: do not ask for it back
             return
         mine = self._reach(percept, (percept.pose.x, percept.pose.y))
-        first = all(mine + KEEPER.reach_margin < self._reach(percept, (t.x, t.y))
+        first = all(mine + p.reach_margin < self._reach(percept, (t.x, t.y))
                     for t in known_teammates(percept))
         self._near_loose = self._near_loose + 1 if first else 0
-        if self._near_loose >= KEEPER.request_frames:
+        if self._near_loose >= p.request_frames:
             self.token.request()

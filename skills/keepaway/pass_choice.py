@@ -26,7 +26,7 @@ from ..contract import FRAME_RATE, HOLD_LIMIT, Percept
 from ..positioning import wrap_angle
 from ..skill import Skill
 from .common import held_ball_point, known_teammates, taker_points
-from .passing import CARRY_SPEED, KeepAwayCarry, WalkingPass, away_heading, lane_margin, pass_score
+from .passing import PASSING, KeepAwayCarry, WalkingPass, away_heading, lane_margin, pass_score
 
 if TYPE_CHECKING:
     from .keeper import Keeper
@@ -189,7 +189,7 @@ class SmartPassing(Skill):
 
     def _aim(self, threatened: bool) -> None:
         """Set the pass's walk (on, while a taker is near) and the time left before the hold limit."""
-        self.kick.forward = CARRY_SPEED if threatened else 0.0
+        self.kick.forward = PASSING.carry_speed if threatened else 0.0
         self.kick.time_left = HOLD_LIMIT - self.keeper.attacker.held / FRAME_RATE
 
     def _give_token(self) -> None:

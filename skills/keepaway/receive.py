@@ -12,11 +12,15 @@ the kick, by the traces). :class:`TrapBall` instead
 - takes a ball at rest the same way: walk onto it with the mouth open, lined up.
 
 It goes on until the caller sees the ball held (HoldSense) or decides otherwise.
+
+The tuned values are :data:`RECEIVE` (:class:`ReceiveParams`), read when used, so a hot
+reload of an edited value takes effect at once.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Optional
 
 from actionkit import Decision
@@ -28,32 +32,51 @@ from ..grab import GRABBING_MOUTH_OPEN
 from ..positioning import wrap_angle
 from ..skill import Skill
 
-__all__ = ["ROLLING", "TRAP_TILT", "TrapBall", "ball_velocity", "intercept", "reach_frames", "roll_path"]
+__all__ = ["RECEIVE", "ReceiveParams", "TrapBall", "ball_velocity", "intercept", "reach_frames", "roll_path"]
 
-ROLL_DECEL = 0.4  # m/s^2: the carpet's rolling resistance, as measured for field2d's ball
-ROLL_KEEP = 0.85  # share of the ball's speed kept per second (drag)
-ROLLING = 0.15  # m/s: a ball faster than this is met on its path, not walked to
-WALK_SPEED = 0.28  # m/s: what a keeper makes good toward a point, turning included
-CHEST = 0.20  # m: the ball's place ahead of the body centre when held
-TRAP_RANGE = 0.55  # m from the camera: a ball coming this near, take the grabbing pose
-SCOOP_RANGE = 0.25  # m: a ball at rest this near (the pose takes ~5 frames: head and mouth)
-TRAP_TILT = -1.0  # rad: below the grab tilt (-0.9), yet sees a ball 0.3 m ahead
-TRAP_FORWARD = 0.30  # m/s: the step onto a ball at rest
-LATERAL_GAIN = 4.0  # sideways speed per metre of predicted miss
-HORIZON = 75  # frames (2.5 s) of roll predicted
-_KEEP_PER_FRAME = ROLL_KEEP ** FRAME_TIME  # share of the speed a rolling ball keeps in one frame
+@dataclass(frozen=True)
+class ReceiveParams:
+    """How a keeper predicts a rolling ball and takes it (:class:`TrapBall`, :func:`reach_frames`)."""
+
+    roll_decel: float = 0.4  # m/s^2: the carpet's rolling resistance, as measured for field2d's ball
+    roll_keep: float = 0.85  # share of the ball's speed kept per second (drag)
+    rolling: float = 0.15  # m/s: a ball faster than this is met on its path, not walked to
+    walk_speed: float = 0.28  # m/s: what a keeper makes good toward a point, turning included
+    chest: float = 0.20  # m: the ball's place ahead of the body centre when held
+    trap_range: float = 0.55  # m from the camera: a ball coming this near, take the grabbing pose
+    scoop_range: float = 0.25  # m: a ball at rest this near (the pose takes ~5 frames: head and mouth)
+    trap_tilt: float = -1.0  # rad: below the grab tilt (-0.9), yet sees a ball 0.3 m ahead
+    trap_forward: float = 0.30  # m/s: the step onto a ball at rest
+    lateral_gain: float = 4.0  # sideways speed per metre of predicted miss
+    coming_speed: float = 0.05  # m/s toward the robot from which the miss is predicted ahead (984c7a7)
+    miss_ahead: float = 1.0  # s: the miss is predicted no farther ahead than this (984c7a7)
+    slow_within: float = 0.25  # m from the meeting point: walk slower, in proportion (984c7a7)
+    on_spot: float = 0.05  # m from the meeting point: there, only turn to the ball (984c7a7)
+    horizon: int = 75  # frames (2.5 s) of roll predicted
+
+    @property
+    def keep_per_frame(self) -> float:
+        """Share of the speed a rolling ball keeps in one frame."""
+        keep: float = self.roll_keep ** FRAME_TIME
+        return keep
 
 
-def roll_path(x: float, y: float, vx: float, vy: float, frames: int = HORIZON) -> list[tuple[float, float]]:
-    """Where a ball at (x, y) rolling at (vx, vy) will be after 1, 2, ... frames (until it stops)."""
+RECEIVE = ReceiveParams()
+
+
+def roll_path(x: float, y: float, vx: float, vy: float,
+              frames: Optional[int] = None) -> list[tuple[float, float]]:
+    """Where a ball at (x, y) rolling at (vx, vy) will be after 1, 2, ... frames (until it stops;
+    at most ``frames``, by default ``horizon``)."""
+    p = RECEIVE
     speed = math.hypot(vx, vy)
     if speed < 1e-6:
         return []
     ux, uy = vx / speed, vy / speed
-    keep = _KEEP_PER_FRAME
+    keep = p.keep_per_frame
     path = []
-    for _ in range(frames):
-        speed = max(0.0, speed - ROLL_DECEL * FRAME_TIME) * keep
+    for _ in range(p.horizon if frames is None else frames):
+        speed = max(0.0, speed - p.roll_decel * FRAME_TIME) * keep
         if speed <= 0.0:
             break
         x, y = x + ux * speed * FRAME_TIME, y + uy * speed * FRAME_TIME
@@ -62,10 +85,13 @@ def roll_path(x: float, y: float, vx: float, vy: float, frames: int = HORIZON) -
 
 
 def intercept(me: tuple[float, float], path: list[tuple[float, float]],
-              speed: float = WALK_SPEED) -> Optional[tuple[float, float]]:
-    """The first point of ``path`` (one per frame) this robot can reach in time, or its end."""
+              speed: Optional[float] = None) -> Optional[tuple[float, float]]:
+    """The first point of ``path`` (one per frame) this robot can reach in time (walking at
+    ``speed``, by default ``walk_speed``), or its end."""
+    p = RECEIVE
+    speed = p.walk_speed if speed is None else speed
     for k, (px, py) in enumerate(path, start=1):
-        if math.hypot(px - me[0], py - me[1]) - CHEST <= speed * k * FRAME_TIME:
+        if math.hypot(px - me[0], py - me[1]) - p.chest <= speed * k * FRAME_TIME:
             return px, py
     return path[-1] if path else None
 
@@ -81,23 +107,24 @@ class TrapBall(Skill):
     """Meet the ball on its path and take it under the chin (see the module docstring)."""
 
     def decideNextAction(self) -> Decision:
+        p = RECEIVE
         percept = self.frame.percept
         command = self.frame.command
         ball, pose = percept.ball, percept.pose
         limits = command.limits
         c, s = math.cos(pose.theta), math.sin(pose.theta)
         fvx, fvy = ball_velocity(percept)
-        rolling = math.hypot(fvx, fvy) > ROLLING
+        rolling = math.hypot(fvx, fvy) > p.rolling
         coming = rolling and ball.vx < 0.0  # rolling toward this robot's front
-        near = head_distance(ball, limits) < (TRAP_RANGE if coming else SCOOP_RANGE)
+        near = head_distance(ball, limits) < (p.trap_range if coming else p.scoop_range)
         if near and (coming or not rolling):
             # Grabbing pose; step into the line the ball will cross the chest on.
-            t = max(0.0, (ball.x - CHEST) / -ball.vx) if coming and ball.vx < -0.05 else 0.0
-            miss = ball.y + ball.vy * min(t, 1.0)
-            forward = 0.0 if coming else TRAP_FORWARD * max(0.0, math.cos(ball.heading))
-            left = max(-limits.max_left, min(limits.max_left, LATERAL_GAIN * miss))
+            t = max(0.0, (ball.x - p.chest) / -ball.vx) if coming and ball.vx < -p.coming_speed else 0.0
+            miss = ball.y + ball.vy * min(t, p.miss_ahead)
+            forward = 0.0 if coming else p.trap_forward * max(0.0, math.cos(ball.heading))
+            left = max(-limits.max_left, min(limits.max_left, p.lateral_gain * miss))
             command.walk(forward, left, turn_to(ball.heading, limits))
-            command.head(0.0, TRAP_TILT)
+            command.head(0.0, p.trap_tilt)
             command.mouth(GRABBING_MOUTH_OPEN)
             return None
         target: tuple[float, float] = (ball.field_x, ball.field_y)
@@ -105,14 +132,14 @@ class TrapBall(Skill):
             meet = intercept((pose.x, pose.y), roll_path(ball.field_x, ball.field_y, fvx, fvy))
             if meet is not None:
                 speed = math.hypot(fvx, fvy)
-                target = (meet[0] + CHEST * fvx / speed, meet[1] + CHEST * fvy / speed)
+                target = (meet[0] + p.chest * fvx / speed, meet[1] + p.chest * fvy / speed)
         dx, dy = target[0] - pose.x, target[1] - pose.y
         lx, ly = c * dx + s * dy, -s * dx + c * dy
         if rolling:  # stand on the path a chest-length short of the meeting point, facing the ball
             distance = math.hypot(lx, ly)
-            scale = min(1.0, distance / 0.25)
+            scale = min(1.0, distance / p.slow_within)
             heading = wrap_angle(ball.heading)
-            if distance < 0.05:
+            if distance < p.on_spot:
                 command.walk(0.0, 0.0, turn_to(heading, limits))
             else:
                 command.walk(limits.max_forward * scale * lx / distance,
@@ -127,16 +154,19 @@ class TrapBall(Skill):
 
 
 def reach_frames(me: tuple[float, float], ball: tuple[float, float],
-                 velocity: tuple[float, float], speed: float = WALK_SPEED) -> float:
-    """Frames a robot at ``me`` needs to get the ball, meeting it on its roll if it moves.
+                 velocity: tuple[float, float], speed: Optional[float] = None) -> float:
+    """Frames a robot at ``me`` needs to get the ball, meeting it on its roll if it moves
+    (walking at ``speed``, by default ``walk_speed``).
 
     Used to decide who should have the ball: the keeper that reaches it first, not the one
     nearest it now (a passer is nearest its own pass for a moment after the kick).
     """
+    p = RECEIVE
+    speed = p.walk_speed if speed is None else speed
     path = roll_path(ball[0], ball[1], velocity[0], velocity[1])
     for k, (px, py) in enumerate(path, start=1):
-        if math.hypot(px - me[0], py - me[1]) - CHEST <= speed * k * FRAME_TIME:
+        if math.hypot(px - me[0], py - me[1]) - p.chest <= speed * k * FRAME_TIME:
             return float(k)
     end = path[-1] if path else ball
-    walk = max(0.0, math.hypot(end[0] - me[0], end[1] - me[1]) - CHEST) / (speed * FRAME_TIME)
+    walk = max(0.0, math.hypot(end[0] - me[0], end[1] - me[1]) - p.chest) / (speed * FRAME_TIME)
     return max(float(len(path)), walk)

@@ -5,7 +5,7 @@ back, corners) against one taker; against two, right-triangle spots and rings ar
 ball checked for a lane clear of both takers as they will be in 1 s (``open_position``),
 head alternating between ball and opponent, mouth shut. On an "expect" message it runs to
 where the pass should land and, once the ball is seen, traps it (ExpectBallFromTeammate,
-4.4.3: ``PASS_DISTANCE`` ahead of the passer, 2 s).
+4.4.3: ``pass_distance`` ahead of the passer, 2 s).
 
 The tuned values are :data:`SUPPORTER` (:class:`SupporterParams`), read when used, so a hot
 reload of an edited value takes effect at once.
@@ -25,8 +25,8 @@ from ..holdturn import hold_ball
 from ..positioning import wrap_angle
 from ..skill import Skill
 from .common import GoTo, ball_point, known_teammates, nearest_to_ball, taker_estimates
-from .positioning import PASS_DISTANCE, open_position, support_position
-from .receive import ROLLING, TrapBall, ball_velocity
+from .positioning import POSITIONING, open_position, support_position
+from .receive import RECEIVE, TrapBall, ball_velocity
 
 if TYPE_CHECKING:
     from .keeper import Keeper
@@ -43,6 +43,14 @@ class SupporterParams:
     run_beyond: float = 0.6  # m: a supporter farther than this from its spot walks there nose first
     look_opponent_every: int = 45  # frames: the supporter glances at the opponent this often ...
     look_opponent_for: int = 12  # ... for this many frames
+    glance_tilt: float = -0.25  # rad: the head's tilt while glancing at the opponent (0f65ae1)
+    track_confidence: float = 0.3  # ball confidence over which the supporter looks at the ball (0f65ae1)
+    other_supporter: float = 0.5  # m: a teammate farther than this from the ball is another supporter,
+    # not the holder (58487bc)
+    trust_after: int = 3  # frames of ExpectBallFromTeammate before a ball seen counts (0f65ae1)
+    sweep_pan: float = 0.6  # rad: ExpectBallFromTeammate sweeps the head this far either way ...
+    sweep_period: float = 4.0  # frames per radian of the sweep's phase (a sweep takes ~25 frames) ...
+    sweep_tilt: float = -0.35  # rad: ... at this tilt while the ball is not seen (0f65ae1)
 
 
 SUPPORTER = SupporterParams()
@@ -65,11 +73,12 @@ class ExpectBallFromTeammate(Skill):
         self.subState = self.go
 
     def decideNextAction(self) -> Decision:
+        p = SUPPORTER
         percept = self.frame.percept
-        if self.counter > SUPPORTER.expect_time:
+        if self.counter > p.expect_time:
             return self.outState
-        if percept.ball.seen and self.counter > 3:
-            if math.hypot(*ball_velocity(percept)) < ROLLING and not nearest_to_ball(percept):
+        if percept.ball.seen and self.counter > p.trust_after:
+            if math.hypot(*ball_velocity(percept)) < RECEIVE.rolling and not nearest_to_ball(percept):
                 return self.outState  # the ball is at rest nearer a teammate: the pass went to it
             self.subState = self.trap  # "pre-attacking": the ball is on its way
         if self.subState is self.trap:
@@ -78,7 +87,7 @@ class ExpectBallFromTeammate(Skill):
         self.go.target = self.landing
         self.runSubState()
         if not percept.ball.seen:  # sweep the head toward where the ball comes from
-            self.frame.command.head(0.6 * math.sin(self.counter / 4), -0.35)
+            self.frame.command.head(p.sweep_pan * math.sin(self.counter / p.sweep_period), p.sweep_tilt)
         return None
 
 
@@ -94,11 +103,13 @@ class Supporter(Skill):
         self.spot: Optional[tuple[float, float]] = None  # the open spot chosen last frame
 
     def expect_pass(self, x: float, y: float, heading: float) -> None:
-        self.expect.landing = (x + PASS_DISTANCE * math.cos(heading), y + PASS_DISTANCE * math.sin(heading))
+        distance = POSITIONING.pass_distance
+        self.expect.landing = (x + distance * math.cos(heading), y + distance * math.sin(heading))
         self.expecting = True
         self.subState = self.expect
 
     def decideNextAction(self) -> Decision:
+        p = SUPPORTER
         percept = self.frame.percept
         command = self.frame.command
         if self.keeper.holding:  # took the ball before the token came: keep it, the token follows
@@ -125,16 +136,16 @@ class Supporter(Skill):
             # come at the ball (marking a far taker, the seed's choice, kept lanes shut: 10 seeds
             # x 300 s, 11.4 -> 11.9 s without it; judging lanes against the coming takers: 12.8 s).
             mates = [(t.x, t.y) for t in known_teammates(percept)
-                     if math.hypot(t.x - ball[0], t.y - ball[1]) > 0.5]  # the other supporters
+                     if math.hypot(t.x - ball[0], t.y - ball[1]) > p.other_supporter]  # the other supporters
             self.spot = open_position(ball, takers, me, mates, self.keeper.region, self.spot, side,
                                       facing=self.keeper.last_passer)
             self.position.target = self.spot
         self.subState = self.position
         self.runSubState()
         command.mouth(0.0)  # a supporter's open mouth would grab a ball it walks into
-        phase = self.counter % SUPPORTER.look_opponent_every
-        if opponent is not None and phase < SUPPORTER.look_opponent_for:
-            command.head(wrap_angle(opponent.heading), -0.25)  # glance at the opponent
-        elif percept.ball.confidence > 0.3:
+        phase = self.counter % p.look_opponent_every
+        if opponent is not None and phase < p.look_opponent_for:
+            command.head(wrap_angle(opponent.heading), p.glance_tilt)  # glance at the opponent
+        elif percept.ball.confidence > p.track_confidence:
             look_at_ball(command, percept)  # HelpTrackingBall (4.4.4)
         return None

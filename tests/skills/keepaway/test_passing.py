@@ -5,8 +5,8 @@ import math
 from hypothesis import given
 from hypothesis import strategies as st
 
-from skills.keepaway.passing import EDGE_GUARD, TAKER_SPEED, away_heading, lane_margin, pass_score
-from skills.keepaway.positioning import CLOSEST, OPEN_INSET, coming_takers, open_position
+from skills.keepaway.passing import PASSING, away_heading, lane_margin, pass_score
+from skills.keepaway.positioning import POSITIONING, coming_takers, open_position
 
 REGION = 3.0
 coord = st.floats(-1.4, 1.4)
@@ -39,15 +39,15 @@ def test_carrying_away_turns_from_the_taker():
 def test_carrying_never_heads_out_of_the_region(mx, my, ax, ay, bx, by):
     heading = away_heading((mx, my), [(ax, ay), (bx, by)], REGION)
     h = REGION / 2
-    if max(abs(mx), abs(my)) < h - EDGE_GUARD - 0.5:
+    if max(abs(mx), abs(my)) < h - PASSING.edge_guard - 0.5:
         px, py = mx + 0.5 * math.cos(heading), my + 0.5 * math.sin(heading)
-        assert abs(px) <= h - EDGE_GUARD + 1e-9 and abs(py) <= h - EDGE_GUARD + 1e-9
+        assert abs(px) <= h - PASSING.edge_guard + 1e-9 and abs(py) <= h - PASSING.edge_guard + 1e-9
 
 
 @given(coord, coord, coord, coord, coord, coord, coord, coord)
 def test_the_open_position_is_inside_the_region(bx, by, ax, ay, cx, cy, mx, my):
     p = open_position((bx, by), [(ax, ay), (cx, cy)], (mx, my), [], REGION)
-    assert max(abs(p[0]), abs(p[1])) <= REGION / 2 - OPEN_INSET + 1e-9
+    assert max(abs(p[0]), abs(p[1])) <= REGION / 2 - POSITIONING.open_inset + 1e-9
 
 
 def test_the_open_position_has_a_lane_clear_of_both_coming_takers_when_one_exists():
@@ -59,8 +59,8 @@ def test_the_open_position_has_a_lane_clear_of_both_coming_takers_when_one_exist
 
 def test_coming_takers_walk_at_the_ball_but_stop_short_of_it():
     near, far = coming_takers((0.0, 0.0), [(0.4, 0.0), (0.0, -2.0)], seconds=1.0)
-    assert near == (CLOSEST, 0.0)
-    assert far[0] == 0.0 and abs(far[1] - (-2.0 + TAKER_SPEED)) < 1e-9
+    assert near == (POSITIONING.closest, 0.0)
+    assert far[0] == 0.0 and abs(far[1] - (-2.0 + PASSING.taker_speed)) < 1e-9
 
 
 def test_taker_estimates_merge_fading_tracks_and_keep_the_freshest():

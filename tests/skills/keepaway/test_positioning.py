@@ -6,9 +6,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from skills.keepaway.positioning import (
-    DANGER_DISTANCE,
-    INSET,
-    MARK_DISTANCE,
+    POSITIONING,
     clamp_to_region,
     support_position,
 )
@@ -20,7 +18,7 @@ inner = st.floats(-1.0, 1.0)
 @given(inner, inner, inner, inner, inner, inner, st.integers(0, 1))
 def test_the_position_is_always_inside_the_region(bx, by, ox, oy, mx, my, side):
     x, y = support_position((bx, by), (ox, oy), REGION, (mx, my), side)
-    assert abs(x) <= REGION / 2 - INSET + 1e-9 and abs(y) <= REGION / 2 - INSET + 1e-9
+    assert abs(x) <= REGION / 2 - POSITIONING.inset + 1e-9 and abs(y) <= REGION / 2 - POSITIONING.inset + 1e-9
 
 
 def test_general_case_is_a_right_angle_at_the_teammate():
@@ -37,14 +35,14 @@ def test_general_case_is_a_right_angle_at_the_teammate():
 
 def test_far_opponent_is_marked_between_it_and_the_ball():
     ball, opponent = (-0.9, -0.9), (0.9, 0.9)
-    assert math.dist(ball, opponent) > MARK_DISTANCE
+    assert math.dist(ball, opponent) > POSITIONING.mark_distance
     x, y = support_position(ball, opponent, REGION, (0.0, 0.0))
     assert abs(x - y) < 1e-9 and -0.9 < x < 0.9  # on the line, between them
 
 
 def test_teammate_in_danger_makes_the_supporter_hang_back():
     ball, opponent = (0.0, 0.0), (0.3, 0.0)
-    assert math.dist(ball, opponent) < DANGER_DISTANCE
+    assert math.dist(ball, opponent) < POSITIONING.danger_distance
     x, y = support_position(ball, opponent, REGION, (0.0, 1.0))
     assert x < -0.8 and abs(y) < 1e-9  # behind the teammate, away from the opponent
 
