@@ -2,7 +2,7 @@
 
 Everything else lives in pyproject.toml. The modules in ``COMPILED`` run for every robot
 every frame (sensing, bodies, world model, radio, referee); mypyc turns the same typed
-source into C extensions: a field2d game runs about 1.7 times as fast
+source into C extensions: a field2d game runs about 1.6 times as fast
 (benchmarks/bench_field2d.py). Builds stay pure Python when:
 
 - the install is editable (``pip install -e .``): a compiled module would shadow edits
