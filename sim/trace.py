@@ -28,8 +28,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import IO, Any, Optional, Union
 
-from actionkit import TraceEvent
-from actionkit import defined_actions
+from actionkit import TraceEvent, defined_actions
 from skills.contract import FRAME_RATE
 
 from . import ers7
