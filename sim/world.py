@@ -64,6 +64,12 @@ _POSE_SD_THETA: Final = ers7.POSE_SD_THETA
 # NamedTuples built in the frame loop: tuple.__new__(Cls, fields) makes the same tuple as
 # Cls(*fields) without the Python-level __new__ that namedtuple generates (all fields given).
 _new: Final = tuple.__new__
+# The readings of a body sensor a robot lacks (skills.contract.SENSORS): Sensors fields.
+_RESTING: Final[dict[str, dict[str, Any]]] = {
+    "head": {"head_pan": 0.0, "head_tilt": 0.0}, "mouth": {"mouth": 0.0}, "chin": {"chin": False},
+    "infrared": {"infrared": math.inf}, "leg_load": {"leg_load": 0.0}, "step_phase": {"step_phase": 0.0},
+    "fallen": {"fallen": False},
+}
 
 
 def localisation(x: float, y: float, a: float, error: list[float], normal: Callable[[], float]) -> Pose:
@@ -117,8 +123,10 @@ class SimulatedRobot:
     """One simulated robot as referees, traces, the runner and the sensing read it.
 
     ``limits`` is its robot profile (``skills.contract.RobotLimits``: body, camera, speeds,
-    specials). Its state at the end of the last frame: pose ``x``, ``y``, ``a`` (and ``c``, ``s``, the
-    heading's cosine and sine), turn rate ``w``; the head camera at ``cam_x``, ``cam_y``,
+    specials, sensors); ``absent`` maps the Sensors fields of the body sensors it lacks to
+    their resting values, which ``World.sense`` reports for them. Its state at the end of
+    the last frame: pose ``x``, ``y``, ``a`` (and ``c``, ``s``, the heading's cosine and
+    sine), turn rate ``w``; the head camera at ``cam_x``, ``cam_y``,
     ``cam_z`` looking ``pan``, ``tilt`` off the body, turning at ``pan_rate``; ``mouth``;
     ``hold_joint`` not None while the ball is held under the chin; the running ``special``
     action; ``kicked`` (name, strength, direction) when a kick fired this frame; ``frames``
@@ -129,9 +137,10 @@ class SimulatedRobot:
     """
 
     __slots__ = (
-        "a", "c", "cam_x", "cam_y", "cam_z", "fallen", "frames", "grab_ban_until", "held_since", "hold_joint",
-        "indicators", "kicked", "leg_load", "limits", "mouth", "mouth_command", "number", "odometry", "pan",
-        "pan_rate", "pose_error", "rng", "s", "special", "step_phase", "team", "tilt", "w", "x", "y",
+        "a", "absent", "c", "cam_x", "cam_y", "cam_z", "fallen", "frames", "grab_ban_until", "held_since",
+        "hold_joint", "indicators", "kicked", "leg_load", "limits", "mouth", "mouth_command", "number",
+        "odometry", "pan", "pan_rate", "pose_error", "rng", "s", "special", "step_phase", "team", "tilt", "w",
+        "x", "y",
     )
 
     def __init__(self, number: int, team: int, limits: RobotLimits, rng: Noise) -> None:
@@ -158,6 +167,9 @@ class SimulatedRobot:
         self.odometry = (0.0, 0.0, 0.0)
         self.pose_error = [0.0, 0.0, 0.0]
         self.indicators: dict[str, float] = {}
+        # Sensors fields -> resting values, for the body sensors its profile lacks (none: empty)
+        self.absent: dict[str, Any] = {k: v for sensor, fields in _RESTING.items()
+                                       if sensor not in limits.sensors for k, v in fields.items()}
 
     # ----- what every robot reads the same way ----------------------------------------------------
     @property
@@ -315,7 +327,7 @@ class World:
         pose = localisation(robot.x, robot.y, robot.a, robot.pose_error, rng.normal)
         radio = self.radio.receive(number, self.frame) if self.radio is not None else ()
         bx, by = self.bx, self.by
-        return _new(Sensors, (
+        sensors: Sensors = _new(Sensors, (
             self.frame, self.time, see_ball(eye, bx, by, rng),
             see_robots(eye, others, rng) if others else (), robot.odometry, pose,
             robot.head_pan, robot.head_tilt, robot.mouth, robot.chin,
@@ -323,6 +335,8 @@ class World:
             robot.leg_load, robot.step_phase, robot.fallen, radio, robot.special,
             goal_fill(eye, self.geometry),
         ))
+        absent = robot.absent
+        return sensors._replace(**absent) if absent else sensors
 
     def step(self, commands: Optional[Mapping[int, Command]] = None) -> None:
         """Run one behaviour frame: controllers think, commands apply, physics runs (see the module)."""

@@ -40,6 +40,7 @@ __all__ = [
     "FRAME_RATE",
     "FRAME_TIME",
     "HOLD_LIMIT",
+    "SENSORS",
     "SPECIAL_ACTIONS",
     "BallPercept",
     "Command",
@@ -55,6 +56,12 @@ FRAME_RATE = 30.0  # Hz: the ERS-7 camera's full frame rate, one behaviour frame
 FRAME_TIME = 1.0 / FRAME_RATE  # s, one behaviour frame
 HOLD_LIMIT = 3.0  # s a robot may hold the ball under its chin per grab (legged league rule; issue 6)
 
+SENSORS = ("head", "mouth", "chin", "infrared", "leg_load", "step_phase", "fallen")
+"""The body sensors a robot profile may have (the camera and the radio every robot has). A
+reading of a sensor the robot lacks is its resting value: head pan and tilt 0 rad, mouth
+0 rad, chin False, infrared ``math.inf`` (nothing in range), leg load 0, step phase 0,
+fallen False."""
+
 SPECIAL_ACTIONS = ("forward_kick", "upenn_left", "upenn_right", "tap", "release")
 """Special actions a Command may request: the seed's kicks (4.3.1.6-4.3.1.8), a soft ``tap`` for
 short passes, and releasing a held ball."""
@@ -69,9 +76,10 @@ class RobotLimits:
     """A robot profile: what a kind of robot is and can do. Defaults: a Sony ERS-7.
 
     Commands are clamped to its speeds and joint ranges and may ask only for its
-    ``specials``; a simulator builds the robot from its body and camera numbers; a player
-    reads it from ``RobotInfo.limits``. A second kind of robot is a second instance
-    (``RobotLimits(name="...", ...)``); nothing here is specific to the ERS-7 but the defaults.
+    ``specials``; a simulator builds the robot from its body and camera numbers and reads
+    only its ``sensors`` (see ``SENSORS``); a player reads it from ``RobotInfo.limits``. A
+    second kind of robot is a second instance (``RobotLimits(name="...", ...)``); nothing
+    here is specific to the ERS-7 but the defaults.
     """
 
     name: str = "ERS-7"
@@ -91,6 +99,7 @@ class RobotLimits:
     body_width: float = 0.18  # m
     mass: float = 1.6  # kg
     specials: tuple[str, ...] = SPECIAL_ACTIONS  # the special actions it can run
+    sensors: tuple[str, ...] = SENSORS  # the body sensors it has (the ERS-7: all of them)
     radio_payload: int = 256  # bytes of JSON per message
     radio_messages: int = 4  # messages per frame
     indicators: tuple[str, ...] = field(default=("face", "back_front", "back_rear", "tail"))
@@ -100,6 +109,10 @@ class RobotLimits:
         if unknown:
             raise ValueError(f"RobotLimits {self.name!r}: specials {unknown} are not special actions; "
                              f"use some of {', '.join(SPECIAL_ACTIONS)}")
+        unknown = [s for s in self.sensors if s not in SENSORS]
+        if unknown:
+            raise ValueError(f"RobotLimits {self.name!r}: sensors {unknown} are not body sensors; "
+                             f"use some of {', '.join(SENSORS)}")
         for name in ("max_forward", "max_backward", "max_left", "max_turn", "body_length", "body_width",
                      "mass", "hfov", "vfov"):
             value = getattr(self, name)

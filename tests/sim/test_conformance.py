@@ -5,13 +5,17 @@ from __future__ import annotations
 
 import random
 import re
+import threading
+import time
 import types
 from pathlib import Path
 
 import pytest
 
+from sim.channel import CommandChannel, send
 from sim.conformance import CHECKS, ConformanceError, check_simulator
 from sim.registry import Simulator, register, simulator, simulator_names
+from sim.session import Session
 
 DOC = (Path(__file__).resolve().parents[2] / "docs" / "extending.md").read_text()
 
@@ -92,3 +96,20 @@ def test_each_check_fails_on_a_simulator_that_breaks_its_rule(check):
 def test_an_unknown_check_is_a_clear_error(sims):
     with pytest.raises(ValueError, match="unknown checks"):
         check_simulator(sims["tiny"], only=["speed"])
+
+
+def test_a_live_session_plays_on_the_guide_s_toy_simulator(sims):
+    session = Session("players.ball_chaser", sim="tiny", speed=20.0)
+    assert type(session.world).sim_name == "tiny"
+    channel = CommandChannel(session).start()
+    thread = threading.Thread(target=session.run, daemon=True)
+    thread.start()
+    try:
+        start = time.perf_counter()
+        while send(channel.port, {"cmd": "status"})["frame"] < 30:
+            assert time.perf_counter() - start < 10, "the session on tiny did not advance"
+            time.sleep(0.02)
+    finally:
+        send(channel.port, {"cmd": "quit", "token": session.token})
+        thread.join(5)
+        channel.close()

@@ -11,7 +11,8 @@ from skills.contract import ERS7, SPECIAL_ACTIONS, Command, CommandError, RobotL
 # A made-up second kind: taller camera, wider view, one kick, no paws for the others.
 BIPED = RobotLimits(name="biped", max_forward=0.25, camera_height=0.45, camera_forward=0.05,
                     hfov=math.radians(61.0), vfov=math.radians(47.6), body_length=0.14, body_width=0.27,
-                    mass=5.2, specials=("forward_kick",))
+                    mass=5.2, specials=("forward_kick",), sensors=("head", "leg_load", "step_phase",
+                                                                   "fallen"))
 
 
 def test_the_ers7_profile_is_the_default_and_unchanged():
@@ -44,6 +45,28 @@ def test_field2d_builds_each_robot_from_its_profile():
     assert biped.eye.cam_z == 0.45 and abs(biped.eye.cam_x - (1.0 - 0.05)) < 1e-6
     xs = [v.x for v in biped.shape.get_vertices()]
     assert abs(max(xs) - min(xs) - 0.14) < 1e-9 and biped.body.mass == 5.2
+
+
+def test_a_robot_reads_only_the_body_sensors_its_profile_has():
+    world = simulator("field2d").world(seed=2)
+    ers7 = world.add_robot(1, 0, (0.0, 0.0, 0.0))
+    biped = world.add_robot(2, 1, (0.25, 0.0, math.pi), limits=BIPED)  # nose to nose: infrared echoes
+    world.place_ball(0.6, 0.0)
+    for _ in range(20):
+        world.step({1: Command(ERS7), 2: _open_mouth_walking()})
+    mine, theirs = world.sense(ers7), world.sense(biped)
+    assert mine.infrared < 0.5 and theirs.infrared == math.inf  # no infrared: nothing in range
+    assert theirs.mouth == 0.0 and theirs.chin is False and biped.mouth > 0.3  # the body's jaw moved
+    assert theirs.leg_load > 0.0 and theirs.step_phase > 0.0  # sensors it has still read
+    with pytest.raises(ValueError, match="sensors \\['sonar'\\] are not body sensors"):
+        RobotLimits(name="x", sensors=("sonar",))
+
+
+def _open_mouth_walking():
+    c = Command(BIPED)
+    c.walk(0.05, 0.0, 0.0)
+    c.mouth(0.6)
+    return c
 
 
 def test_mujoco_refuses_a_body_its_quadruped_scene_does_not_model():
