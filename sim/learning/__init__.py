@@ -1,0 +1,32 @@
+"""Learning by many seeded trials: the seed's LearningAlgorithm and Evaluation Pool (chapter 2).
+
+Generic: nothing here knows of soccer, robots or physics, and nothing imports ``skills`` or
+the simulators; a walk trial, a tournament or a benchmark sweep is just an ``evaluate(policy,
+seed) -> value`` function handed to the pool. One concept a module:
+
+- ``algorithm``: the seed's ``LearningAlgorithm`` interface (2.8.1) and its contract;
+- ``adapter``: the seed's thread adapter (2.8.2), an active optimiser as a LearningAlgorithm;
+- ``powell``: Powell's method from scipy through that adapter;
+- ``pool``: the ``EvaluationPool`` on any ``concurrent.futures`` executor or a Dask cluster;
+- ``runlog``: the JSON-lines log of finished runs a stopped learning resumes from;
+- ``rosenbrock``: the offline check of 2.9.
+
+scipy is imported when a Powell learning starts, Dask ``distributed`` only when the pool is
+given a scheduler address.
+"""
+
+from __future__ import annotations
+
+from .adapter import Objective, OptimiserAdapter
+from .algorithm import FINISHED, NOT_READY, AlgorithmError, LearningAlgorithm, Policy, as_policy
+from .pool import TOO_SLOW, Evaluate, Evaluation, EvaluationPool, LearningResult, PoolError, run_seed
+from .powell import Powell
+from .rosenbrock import ROSENBROCK_MINIMUM, ROSENBROCK_START, noisy_rosenbrock, rosenbrock, rosenbrock_run
+from .runlog import ResumeError, RunLog, RunRecord
+
+__all__ = [
+    "FINISHED", "NOT_READY", "ROSENBROCK_MINIMUM", "ROSENBROCK_START", "TOO_SLOW",
+    "AlgorithmError", "Evaluate", "Evaluation", "EvaluationPool", "LearningAlgorithm", "LearningResult",
+    "Objective", "OptimiserAdapter", "Policy", "PoolError", "Powell", "ResumeError", "RunLog", "RunRecord",
+    "as_policy", "noisy_rosenbrock", "rosenbrock", "rosenbrock_run", "run_seed",
+]
