@@ -1,0 +1,43 @@
+"""Runs for the pool's tests: module-level, so worker processes can import them.
+
+Which run misbehaves is chosen by its seed through environment variables the tests set
+before the pool forks its workers.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import signal
+import time
+from collections.abc import Sequence
+
+from sim.learning import noisy_rosenbrock
+
+KILL_MARKER = "ACTIONKIT_TEST_KILL_MARKER"  # a path: the run whose seed is in it kills its worker once
+FAULTS = "ACTIONKIT_TEST_FAULTS"  # JSON {seed: "nan" | "raise" | "hang"}
+
+
+def killing_run(policy: Sequence[float], seed: int) -> float:
+    """A noisy Rosenbrock run, except that the marked run kills its own worker process the first time."""
+    marker = os.environ[KILL_MARKER]
+    with open(marker) as f:
+        target = int(f.read().split()[0])
+    if seed == target and not os.path.exists(marker + ".done"):
+        with open(marker + ".done", "w") as f:
+            f.write(str(os.getpid()))
+        os.kill(os.getpid(), signal.SIGKILL)
+    return noisy_rosenbrock(policy, seed)
+
+
+def faulty_run(policy: Sequence[float], seed: int) -> float:
+    """A noisy Rosenbrock run, except the runs named in FAULTS: NaN, an exception or a hang."""
+    fault = json.loads(os.environ.get(FAULTS, "{}")).get(str(seed))
+    if fault == "nan":
+        return math.nan
+    if fault == "raise":
+        raise RuntimeError("the robot fell over")
+    if fault == "hang":
+        time.sleep(3600)
+    return noisy_rosenbrock(policy, seed)
