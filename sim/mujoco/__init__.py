@@ -4,7 +4,7 @@
 built in code (``scene``): robots with 4 legs x 3 joints on torque-limited position
 servos, walking on the seed's Elliptical Walk (``gait.WalkParams``: its 12 parameters),
 a head with tilt, pan and nod, a jaw, a chin touch sensor, an infrared rangefinder, and
-special actions as joint trajectories.
+special actions as joint trajectories. ``walk_trial``: the walk trial a learner scores walks by.
 """
 
 from typing import Any
@@ -13,11 +13,13 @@ from ..field import FieldSpec
 from ..registry import Simulator
 from .body import MjRobot
 from .gait import DEFAULT_WALK, EllipticalWalk, WalkParams, WalkParamsError
+from .walk_trial import DEFAULT_POLICY, WALK_BOUNDS, WalkRun, policy_of, run_course, walk_of, walk_time
 from .world import MujocoWorld, WorldBuiltError
 
 __all__ = [
-    "SIMULATOR", "DEFAULT_WALK", "EllipticalWalk", "MjRobot", "MujocoWorld", "WalkParams", "WalkParamsError",
-    "WorldBuiltError",
+    "DEFAULT_POLICY", "DEFAULT_WALK", "SIMULATOR", "WALK_BOUNDS", "EllipticalWalk", "MjRobot", "MujocoWorld",
+    "WalkParams", "WalkParamsError", "WalkRun", "WorldBuiltError", "policy_of", "run_course", "walk_of",
+    "walk_time",
 ]
 
 
