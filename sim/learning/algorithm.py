@@ -22,6 +22,7 @@ A minimal algorithm, a fixed list of points handed out at once (all in parallel)
 from __future__ import annotations
 
 import abc
+import math
 import os
 from collections.abc import Sequence
 
@@ -86,6 +87,18 @@ class LearningAlgorithm(abc.ABC):
         if self._parameters is None:
             raise AlgorithmError(f"{type(self).__name__}: no parameters yet: call setParameters(x0) first")
         return self._parameters
+
+    def _checked(self, policyID: int, first: int, handed: int, values: dict[int, float], value: float,
+                 hint: str = " (score a failed run as too slow)") -> float:
+        """``value`` as a float, once the contract holds: ``policyID`` is one of the ``handed``
+        policies out from ``first`` on, not set before (not in ``values``), and finite."""
+        if not 0 <= policyID - first < handed or policyID in values:
+            raise AlgorithmError(f"{type(self).__name__}: setEvaluation({policyID}) but the policies out are "
+                                 f"{first}..{first + handed - 1}: set each once")
+        if not math.isfinite(value):
+            raise AlgorithmError(f"{type(self).__name__}: policy {policyID} valued {value}: values must be "
+                                 f"finite{hint}")
+        return float(value)
 
     @abc.abstractmethod
     def getNextEvaluation(self) -> tuple[int, Policy | None]:

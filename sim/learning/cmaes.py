@@ -15,7 +15,6 @@ imported when a learning starts.
 
 from __future__ import annotations
 
-import math
 import os
 from collections.abc import Sequence
 from typing import Any
@@ -95,16 +94,10 @@ class CMAES(LearningAlgorithm):
         return (policy_id, as_policy(self._generation[self._handed - 1]))
 
     def setEvaluation(self, policyID: int, value: float) -> None:
-        index = policyID - self._first_id
-        if not 0 <= index < self._handed or policyID in self._values:
-            raise AlgorithmError(f"{type(self).__name__}: setEvaluation({policyID}) but the policies out are "
-                                 f"{self._first_id}..{self._first_id + self._handed - 1}: set each once")
-        if not math.isfinite(value):
-            raise AlgorithmError(f"{type(self).__name__}: policy {policyID} valued {value}: values must be "
-                                 "finite (score a failed run as too slow)")
-        self._values[policyID] = float(value)
+        value = self._checked(policyID, self._first_id, self._handed, self._values, value)
+        self._values[policyID] = value
         if self._best is None or value < self._best[0]:
-            self._best = (float(value), as_policy(self._generation[index]))
+            self._best = (value, as_policy(self._generation[policyID - self._first_id]))
 
     def getBestParameters(self) -> Policy:
         return self.getCurrentParameters() if self._best is None else self._best[1]

@@ -49,13 +49,7 @@ class LearnError(LearningAlgorithm):
         return (self._handed - 1, self.getCurrentParameters())
 
     def setEvaluation(self, policyID: int, value: float) -> None:
-        if not 0 <= policyID < self._handed or policyID in self._values:
-            raise AlgorithmError(f"{type(self).__name__}: setEvaluation({policyID}) but the policies out are "
-                                 f"0..{self._handed - 1}: set each once")
-        if not math.isfinite(value):
-            raise AlgorithmError(f"{type(self).__name__}: policy {policyID} valued {value}: values must be "
-                                 "finite")
-        self._values[policyID] = float(value)
+        self._values[policyID] = self._checked(policyID, 0, self._handed, self._values, value, hint="")
 
     def getBestParameters(self) -> Policy:
         return self.getCurrentParameters()
