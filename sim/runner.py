@@ -33,13 +33,13 @@ from .radio import Radio, RadioConfig
 from .registry import SimulatorError
 from .registry import simulator as get_simulator
 from .registry import task as get_task
-from .task import KEEPAWAY_REGION, keepaway_poses, max_team_size, start_poses
+from .task import KEEPAWAY_REGION, max_team_size
 from .trace import TraceWriter
 from .world import World
 
 __all__ = [
-    "KEEPAWAY_REGION", "MatchResult", "PlayerError", "PlayerModule", "build_world", "keepaway_poses",
-    "load_player", "max_team_size", "play", "start_poses",
+    "KEEPAWAY_REGION", "MatchResult", "PlayerError", "PlayerModule", "build_world", "load_player",
+    "max_team_size", "play",
 ]
 
 
@@ -197,10 +197,8 @@ def build_world(
         raise ValueError(f"task {task}: needs an opponents player (--opponents)")
     setup = setup_task.setup(spec, robots, opponent_count if opponents is not None else 0)
     world = simulator.world(spec, seed=seed, radio=Radio(radio, seed=seed + 1))
-    region = setup.region
     world.ball_start = setup.ball
-    if setup.ball != (0.0, 0.0):
-        world.place_ball(*setup.ball)
+    world.place_ball(*setup.ball)
     sides = [(0, team, setup.team)]
     if opponents is not None and setup.opponents:
         sides.append((1, opponents, setup.opponents))
@@ -210,7 +208,7 @@ def build_world(
         count = len(poses)
         for index, pose in enumerate(poses):
             info = RobotInfo(number, side, index, count, spec.length, spec.width, spec.goal_width,
-                             region, limits)
+                             setup.region, limits)
             root = _make(player, info)
             controller = Robot(root, number, side, limits=limits, name=f"{player.name}{number}")
             world.add_robot(number, side, pose, controller, limits)

@@ -299,10 +299,6 @@ class World:
                 return r
         return None
 
-    def start_pose(self, number: int) -> tuple[float, float, float]:
-        """Where ``reset_positions`` puts robot ``number``."""
-        return self._start[number]
-
     def reset_positions(self) -> None:
         """Robots back to their start poses, ball to its start (a kick-off or an episode reset)."""
         self._prepare()
