@@ -72,6 +72,7 @@ def test_run_to_grab_ball_holds_the_ball_in_at_least_65_percent_of_100_trials():
     # MuJoCo 4.1, sensing through sim.world (issue 14: noise drawn in field2d's order): 78/100 =
     # 78 % (95 % interval 68.9-85.0 %); threshold 65 % (seeds 0-199: 163/200 = 81.5 %, 75.5-86.3 %).
     # Before it: 82/100 (73.3-88.3 %), 169/200 = 84.5 % (78.8-88.9 %): the same within the intervals.
+    # The 200- and 600-seed figures: python -m tests.sim.mujoco.more_trials.
     results = [_grab(seed) for seed in range(GRAB_TRIALS)]
     misses: dict[str, int] = {}
     for ok, why in results:
