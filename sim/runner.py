@@ -197,6 +197,7 @@ def build_world(
         raise ValueError(f"task {task}: needs an opponents player (--opponents)")
     setup = setup_task.setup(spec, robots, opponent_count if opponents is not None else 0)
     world = simulator.world(spec, seed=seed, radio=Radio(radio, seed=seed + 1))
+    limits = world.profile(limits)
     world.ball_start = setup.ball
     world.place_ball(*setup.ball)
     sides = [(0, team, setup.team)]

@@ -373,6 +373,14 @@ class World:
     def _settle(self) -> None:
         """Called at the end of ``reset_positions``: nothing by default."""
 
+    def profile(self, limits: RobotLimits) -> RobotLimits:
+        """The profile a robot of ``limits`` runs with here (``build_world`` hands it to robot and body).
+
+        The same by default; a simulator whose own gait sets a speed returns the profile with
+        it (MuJoCo: ``max_forward`` is its walk's top speed, issue 15).
+        """
+        return limits
+
     def _new_robot(self, number: int, team: int, pose: tuple[float, float, float], limits: RobotLimits,
                    rng: Noise) -> SimulatedRobot:
         """A new robot body at ``pose``; ``rng`` is its own noise (walk slip, odometry, kicks)."""

@@ -24,7 +24,7 @@ from dataclasses import dataclass, fields
 from . import params as P
 from .kinematics import leg_ik
 
-__all__ = ["DEFAULT_WALK", "EllipticalWalk", "WalkParams", "WalkParamsError"]
+__all__ = ["DEFAULT_WALK", "EllipticalWalk", "WalkParams", "WalkParamsError", "joint_speed"]
 
 
 class WalkParamsError(ValueError):
@@ -79,6 +79,37 @@ class WalkParams:
     def as_vector(self) -> list[float]:
         """The 12 parameters in field order, for a learner."""
         return [float(getattr(self, f.name)) for f in fields(self)]
+
+    @property
+    def top_speed(self) -> float:
+        """Top forward speed in m/s: a full ellipse width slid per half step (hand-set: 0.34).
+
+        ``EllipticalWalk`` caps a stance's slide at the ellipse width, so a faster command
+        walks the same; the MuJoCo robot profile's ``max_forward`` is this (issue 15).
+        """
+        return min(self.front_width, self.rear_width) / (self.pg * P.JOINT_FRAME)
+
+
+def joint_speed(params: WalkParams, forward: float | None = None, left: float = 0.0,
+                turn: float = 0.0) -> float:
+    """The fastest any leg joint target moves, in rad/s, walking (``forward``, ``left``, ``turn``).
+
+    Read off the gait's own joint targets (inverse kinematics, no physics) over the third
+    cycle of a walk started from standing, ``forward`` defaulting to the top speed: what
+    the walk asks of the leg servos, a property of the 12 parameters alone.
+    """
+    gait = EllipticalWalk(params)
+    gait.command(params.top_speed if forward is None else forward, left, turn)
+    cycle = 2 * params.pg
+    for _ in range(2 * cycle):
+        gait.tick()
+    previous = gait.tick()
+    fastest = 0.0
+    for _ in range(cycle):
+        targets = gait.tick()
+        fastest = max(fastest, max(abs(a - b) for a, b in zip(targets, previous, strict=True)))
+        previous = targets
+    return fastest / P.JOINT_FRAME
 
 
 DEFAULT_WALK = WalkParams()

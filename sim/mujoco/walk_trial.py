@@ -4,20 +4,25 @@
 ``policy`` become a ``WalkParams`` (``walk_of``), one robot stands at a seeded start pose and
 walks straight ahead at the walk's top speed until its torso has gone ``COURSE_LENGTH`` along
 its start heading; the value is that time in s (lower is better). A policy outside
-``WALK_BOUNDS`` or rejected by ``WalkParams``, a fall, a step out of the corridor or a course
-not done within ``TIME_LIMIT`` scores ``TOO_SLOW``. Only the walk is learned: the robot
+``WALK_BOUNDS`` or rejected by ``WalkParams``, one asking the leg servos for more than
+``MAX_JOINT_SPEED``, a fall, a step out of the corridor or a course not done within
+``TIME_LIMIT`` scores ``TOO_SLOW``. Only the walk is learned: the robot
 (masses, servo limits) is the scene's ERS-7 as it is::
 
     walk_time(DEFAULT_POLICY, 0)             # about 4.7 s: 1.5 m at about 0.32 m/s
     walk_of(policy_of(DEFAULT_WALK)) == DEFAULT_WALK
 
-The command: the contract clamps a forward walk at ``RobotLimits.max_forward`` (0.34 m/s, the
-seed's figure), so a learned walk could never show more. The top speed must come from the
-walk (issue 15): the trial commands the gait itself at ``top_speed(walk)``, the speed at which
-a stance slides a full ellipse width (``EllipticalWalk`` caps the stride there; a larger
-command walks the same). For the hand-set walk that is exactly 0.34 m/s, the contract's top
-command. The robot still takes a contract ``Command`` each frame (head level); only its
-forward speed is set on the gait after ``apply``, before the physics.
+The command: the contract clamps a forward walk at the profile's ``max_forward``, and on
+MuJoCo the profile's top speed is the walk's own (``MujocoWorld.profile``: ``WalkParams.top_speed``,
+the speed at which a stance slides a full ellipse width; 0.34 m/s hand-set, the seed's
+figure), so the trial commands straight ahead at that: a learned walk shows all it can do.
+
+The servos: the model's leg servos are torque-limited position servos with no speed limit,
+so a walk of short, quick steps could ask them for any speed (CMA-ES, uncapped, found
+a walk finishing at 0.9-1.0 m/s, and falling on half its starts, on steps asking 25 rad/s of
+a joint, nearly 5 times Sony's recommended leg maximum: ``SERVO_EXPLOIT``, kept for the tests).
+A walk whose joint targets move faster than ``MAX_JOINT_SPEED`` (``gait.joint_speed``, no
+physics) scores ``TOO_SLOW``: learning may find a better walk, not a faster servo.
 """
 
 from __future__ import annotations
@@ -29,17 +34,18 @@ from dataclasses import dataclass, fields
 from types import MappingProxyType
 from typing import Optional
 
-from skills.contract import ERS7, Command
+from skills.contract import ERS7, Command, RobotLimits
 
 from ..learning.algorithm import Policy
 from ..learning.pool import TOO_SLOW
 from . import params as P
 from .body import MjRobot
-from .gait import DEFAULT_WALK, WalkParams, WalkParamsError
+from .gait import DEFAULT_WALK, WalkParams, WalkParamsError, joint_speed
 from .world import MujocoWorld
 
 __all__ = [
-    "CORRIDOR_HALF_WIDTH", "COURSE_LENGTH", "DEFAULT_POLICY", "START_BOX", "TIME_LIMIT", "WALK_BOUNDS",
+    "CORRIDOR_HALF_WIDTH", "COURSE_LENGTH", "DEFAULT_POLICY", "MAX_JOINT_SPEED", "SERVO_EXPLOIT", "START_BOX",
+    "TIME_LIMIT", "WALK_BOUNDS",
     "WalkRun", "in_bounds", "policy_of", "run_course", "top_speed", "walk_of", "walk_time",
 ]
 
@@ -49,6 +55,11 @@ CORRIDOR_HALF_WIDTH = 0.3  # m either side of the start line: about the ERS-7's 
 TIME_LIMIT = 10.0  # s: the course at 0.15 m/s, the straight-walk test's floor (tests/sim/mujoco)
 START_BOX = ((-1.0, -0.6), (-0.4, 0.4), (-0.3, 0.3))  # x, y (m) and heading (rad) ranges of the start:
 # the course, corridor and body stay 1 m and more inside the 5.4 x 3.6 m field's walls
+
+MAX_JOINT_SPEED = 7.7  # rad/s: what the hand-set walk asks of its leg servos (joint_speed: 7.66, the
+# swing's peak rotator speed). Sony's recommended leg maximum is 4.87-5.28 rad/s (Tekkotsu's
+# ERS7Info.h, MaxOutputSpeed, from the OPEN-R forum), which the hand-set walk already passes by 45 %;
+# a learned walk may ask no more than it does.
 
 _W = P.THIGH + P.SHANK + P.PAW_RADIUS - 0.005  # WalkParams' own top hip height (the leg's reach)
 
@@ -112,29 +123,21 @@ def in_bounds(policy: Sequence[float]) -> bool:
 
 
 def top_speed(walk: WalkParams) -> float:
-    """The walk's top forward speed in m/s: a full ellipse width slid per half step (0.34 hand-set)."""
-    return min(walk.front_width, walk.rear_width) / (walk.pg * P.JOINT_FRAME)
+    """The walk's top forward speed in m/s (``WalkParams.top_speed``; 0.34 hand-set)."""
+    return walk.top_speed
 
 
 DEFAULT_POLICY: Policy = policy_of(DEFAULT_WALK)
 """The hand-set walk's policy."""
 
-
-class _CourseWorld(MujocoWorld):
-    """A MujocoWorld whose one robot's gait walks straight at ``forward`` m/s past the contract's clamp."""
-
-    forward = 0.0
-
-    def _physics(self) -> None:
-        robot = self.bodies[0]
-        if robot.special is None and not robot.fallen:
-            robot.gait.command(self.forward, 0.0, 0.0)
-        super()._physics()
+SERVO_EXPLOIT: Policy = (0.1116, 0.0087, 0.111, 0.0094, 0.0227, 0.0343, 0.0021, 0.0191, 0.1036, 0.0901,
+                         12.4166, 1.0505)
+"""What CMA-ES learned before ``MAX_JOINT_SPEED`` (1000 evaluations, seed 1): quick 0.1 s steps."""
 
 
-def _command() -> Command:
-    c = Command(ERS7)
-    c.walk(ERS7.max_forward, 0.0, 0.0)  # the contract's top command; the gait is then set faster
+def _command(limits: RobotLimits) -> Command:
+    c = Command(limits)
+    c.walk(limits.max_forward, 0.0, 0.0)  # the profile's top speed: the walk's own on MuJoCo
     c.head(0.0, 0.0)
     return c
 
@@ -159,15 +162,15 @@ def run_course(walk: WalkParams, seed: int) -> WalkRun:
     rng = random.Random(seed)
     (x_lo, x_hi), (y_lo, y_hi), (a_lo, a_hi) = START_BOX
     pose = (rng.uniform(x_lo, x_hi), rng.uniform(y_lo, y_hi), rng.uniform(a_lo, a_hi))
-    world = _CourseWorld(seed=seed, walk=walk)
-    world.forward = top_speed(walk)
-    robot = world.add_robot(1, 0, pose)
+    world = MujocoWorld(seed=seed, walk=walk)
+    limits = world.profile(ERS7)
+    robot = world.add_robot(1, 0, pose, limits=limits)
     assert isinstance(robot, MjRobot)
     world.place_ball(2.5, 1.6)  # out of the way, in a corner
     world.build()
     x0, y0 = robot.x, robot.y
     c, s = math.cos(pose[2]), math.sin(pose[2])
-    command = _command()
+    command = _command(limits)
     last = 0.0
     for frame in range(1, int(TIME_LIMIT / P.FRAME_TIME) + 1):
         world.step({1: command})
@@ -188,13 +191,16 @@ def walk_time(policy: Sequence[float], seed: int) -> float:
     """Seconds the walk ``policy`` takes over the course from start ``seed``; ``TOO_SLOW`` if it fails.
 
     An ``Evaluate`` for ``sim.learning.EvaluationPool``: out of ``WALK_BOUNDS``, rejected by
-    WalkParams, fallen, out of the corridor or over ``TIME_LIMIT`` all score ``TOO_SLOW``.
+    WalkParams, asking a leg servo for more than ``MAX_JOINT_SPEED``, fallen, out of the
+    corridor or over ``TIME_LIMIT`` all score ``TOO_SLOW``.
     """
     if not in_bounds(policy):
         return TOO_SLOW
     try:
         walk = walk_of(policy)
     except WalkParamsError:
+        return TOO_SLOW
+    if joint_speed(walk) > MAX_JOINT_SPEED:
         return TOO_SLOW
     run = run_course(walk, seed)
     return TOO_SLOW if run.seconds is None else run.seconds

@@ -10,6 +10,7 @@ before that. Seeded: the same seed gives the same run.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Sequence
 from typing import Any, ClassVar, Optional
 
@@ -72,6 +73,11 @@ class MujocoWorld(World):
             raise WorldBuiltError(f"MujocoWorld: robot {number} added after the scene was compiled; "
                                   "add every robot before the first step")
         return super().add_robot(number, team, pose, controller, limits)
+
+    def profile(self, limits: RobotLimits) -> RobotLimits:
+        """``limits`` with ``max_forward`` at this world's walk's top speed (0.34 m/s hand-set)."""
+        top = self.walk.top_speed
+        return limits if limits.max_forward == top else dataclasses.replace(limits, max_forward=top)
 
     def _new_robot(self, number: int, team: int, pose: tuple[float, float, float], limits: RobotLimits,
                    rng: Noise) -> SimulatedRobot:

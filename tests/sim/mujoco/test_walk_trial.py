@@ -7,8 +7,26 @@ import pickle
 import pytest
 
 from sim.learning import TOO_SLOW
-from sim.mujoco import DEFAULT_POLICY, DEFAULT_WALK, WALK_BOUNDS, WalkParams, run_course, walk_of, walk_time
-from sim.mujoco.walk_trial import COURSE_LENGTH, in_bounds, policy_of, top_speed
+from sim.mujoco import (
+    DEFAULT_POLICY,
+    DEFAULT_WALK,
+    WALK_BOUNDS,
+    MujocoWorld,
+    WalkParams,
+    run_course,
+    walk_of,
+    walk_time,
+)
+from sim.mujoco.gait import joint_speed
+from sim.mujoco.walk_trial import (
+    COURSE_LENGTH,
+    MAX_JOINT_SPEED,
+    SERVO_EXPLOIT,
+    in_bounds,
+    policy_of,
+    top_speed,
+)
+from skills.contract import ERS7
 
 SEEDS = (0, 1, 2, 3, 4)  # seeds 0-11 all finish, 4.66-4.74 s (0.32 m/s); seeds 100-159 too
 
@@ -27,11 +45,28 @@ def test_a_trial_is_deterministic_per_seed_and_seeds_differ():
     assert a == b and a != c
 
 
-def test_a_walk_faster_than_the_contracts_top_command_shows_up():
-    faster = dataclasses.replace(DEFAULT_WALK, pg=25)  # top speed 0.408 m/s, over max_forward's 0.34
-    assert top_speed(faster) > 0.4
-    t = walk_time(policy_of(faster), 0)
-    assert t < TOO_SLOW and COURSE_LENGTH / t > 0.38
+def test_the_profiles_top_speed_is_the_walks_own_and_the_trial_walks_at_it():
+    higher = dataclasses.replace(DEFAULT_WALK, hf=0.125, hb=0.125, pg=27)  # top 0.378 m/s, over 0.34
+    assert joint_speed(higher) <= MAX_JOINT_SPEED and top_speed(higher) > 0.37
+    assert MujocoWorld(walk=higher).profile(ERS7).max_forward == top_speed(higher)
+    assert MujocoWorld().profile(ERS7) is ERS7  # the hand-set walk's top speed is the seed's 0.34
+    t = walk_time(policy_of(higher), 0)
+    print(f"hf 0.125, pg 27: {COURSE_LENGTH / t:.3f} m/s (top {top_speed(higher):.3f})")
+    assert t < TOO_SLOW and COURSE_LENGTH / t > 0.35
+
+
+def test_the_servo_cap_is_what_the_hand_set_walk_asks():
+    assert 7.5 <= joint_speed(DEFAULT_WALK) <= MAX_JOINT_SPEED
+    assert walk_time(DEFAULT_POLICY, 0) < TOO_SLOW
+
+
+def test_a_walk_asking_the_servos_for_more_scores_too_slow_though_it_runs():
+    walk = walk_of(SERVO_EXPLOIT)
+    run = run_course(walk, 2)  # seeds 2, 6 and 7 finish (0.92-0.98 m/s); 0, 1, 3 and 4 fall
+    print(f"SERVO_EXPLOIT: {run.speed:.2f} m/s uncapped, asking {joint_speed(walk):.1f} rad/s")
+    assert run.seconds is not None and run.speed > 0.8  # fast, and only by its servos
+    assert joint_speed(walk) > 3 * MAX_JOINT_SPEED
+    assert walk_time(SERVO_EXPLOIT, 0) == TOO_SLOW
 
 
 @pytest.mark.parametrize("field, value", [("pg", 8.0), ("front_width", 0.01), ("hf", 0.15), ("ta", 4.0)])
