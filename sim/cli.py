@@ -34,6 +34,8 @@ from skills.contract import FRAME_RATE
 
 from .fault import FailFastError, Fault, FaultLog, error_line
 from .field import FieldSpec
+from .learn_walk import add_parser as add_learn_walk
+from .learn_walk import learn_walk_command
 from .radio import RadioConfig
 from .registry import simulator_names, task, task_names
 from .replay import write_replay
@@ -624,6 +626,7 @@ def _parser() -> argparse.ArgumentParser:
     live.add_argument("--speed", type=_speed, default=1.0, help="x real time (default 1)")
     live.add_argument("--port", type=_port, default=0, help="command channel port (0: any free one)")
     live.add_argument("--no-console", action="store_true", help="no live screen or keyboard")
+    add_learn_walk(sub, _int_range, _seed, _output)
     return parser
 
 
@@ -643,7 +646,8 @@ def main(argv: Optional[list[str]] = None, *, out: Optional[Console] = None,
     err = err or _Console(stderr=True)
     try:
         args = _parser().parse_args(argv)
-        command = {"run": _run, "replay": _replay, "trace-report": _report, "session": _session}
+        command = {"run": _run, "replay": _replay, "trace-report": _report, "session": _session,
+                   "learn-walk": learn_walk_command}
         return command[args.command](args, out, err)
     except BrokenPipeError:
         _quiet_stdout()

@@ -35,7 +35,8 @@ ENTRY_POINT_GROUP = "actionkit.simulators"
 TASK_ENTRY_POINT_GROUP = "actionkit.tasks"
 # The built-ins' entry points, also used when this project runs from a checkout without
 # installed metadata:
-_BUILT_IN = {"field2d": "sim.field2d:SIMULATOR", "mujoco": "sim.mujoco:SIMULATOR"}
+_BUILT_IN = {"field2d": "sim.field2d:SIMULATOR", "mujoco": "sim.mujoco:SIMULATOR",
+             "mujoco-learned": "sim.mujoco:LEARNED_SIMULATOR"}
 _BUILT_IN_TASKS = {"game": "sim.task:GAME", "keepaway-2v1": "sim.task:KEEPAWAY_2V1",
                    "keepaway-3v2": "sim.task:KEEPAWAY_3V2"}
 

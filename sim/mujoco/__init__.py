@@ -4,7 +4,9 @@
 built in code (``scene``): robots with 4 legs x 3 joints on torque-limited position
 servos, walking on the seed's Elliptical Walk (``gait.WalkParams``: its 12 parameters),
 a head with tilt, pan and nod, a jaw, a chin touch sensor, an infrared rangefinder, and
-special actions as joint trajectories. ``walk_trial``: the walk trial a learner scores walks by.
+special actions as joint trajectories. ``walk_trial``: the walk trial a learner scores walks by;
+``walk_learning``: the three learners on it. Registered twice: ``mujoco`` (the hand-set walk)
+and ``mujoco-learned`` (``LEARNED_WALK``).
 """
 
 from typing import Any
@@ -12,14 +14,15 @@ from typing import Any
 from ..field import FieldSpec
 from ..registry import Simulator
 from .body import MjRobot
-from .gait import DEFAULT_WALK, EllipticalWalk, WalkParams, WalkParamsError
+from .gait import DEFAULT_WALK, LEARNED_WALK, EllipticalWalk, WalkParams, WalkParamsError
 from .walk_trial import DEFAULT_POLICY, WALK_BOUNDS, WalkRun, policy_of, run_course, walk_of, walk_time
 from .world import MujocoWorld, WorldBuiltError
 
 __all__ = [
-    "DEFAULT_POLICY", "DEFAULT_WALK", "SIMULATOR", "WALK_BOUNDS", "EllipticalWalk", "MjRobot", "MujocoWorld",
-    "WalkParams", "WalkParamsError", "WalkRun", "WorldBuiltError", "policy_of", "run_course", "walk_of",
-    "walk_time",
+    "DEFAULT_POLICY", "DEFAULT_WALK", "LEARNED_SIMULATOR", "LEARNED_WALK", "SIMULATOR", "WALK_BOUNDS",
+    "EllipticalWalk", "LearnedMujocoWorld", "MjRobot", "MujocoWorld", "WalkParams", "WalkParamsError",
+    "WalkRun",
+    "WorldBuiltError", "policy_of", "run_course", "walk_of", "walk_time",
 ]
 
 
@@ -27,5 +30,19 @@ def _make_world(spec: FieldSpec, *, seed: int = 0, radio: Any = None) -> MujocoW
     return MujocoWorld(spec, seed=seed, radio=radio)
 
 
+class LearnedMujocoWorld(MujocoWorld):
+    """A MujocoWorld on ``LEARNED_WALK``, registered as ``mujoco-learned`` (traces name it so)."""
+
+    sim_name = "mujoco-learned"
+
+
+def _make_learned_world(spec: FieldSpec, *, seed: int = 0, radio: Any = None) -> MujocoWorld:
+    return LearnedMujocoWorld(spec, seed=seed, radio=radio, walk=LEARNED_WALK)
+
+
 SIMULATOR = Simulator("mujoco", "MuJoCo full physics, legged ERS-7-sized quadrupeds", _make_world)
-"""MuJoCo's entry in the simulator registry (``sim.registry``)."""
+"""MuJoCo's entry in the simulator registry (``sim.registry``): the hand-set walk."""
+
+LEARNED_SIMULATOR = Simulator("mujoco-learned", "MuJoCo with the learned walk (LEARNED_WALK, issue 15)",
+                              _make_learned_world)
+"""MuJoCo on ``LEARNED_WALK``: its robots' profile top speed is that walk's."""

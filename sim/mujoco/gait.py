@@ -24,7 +24,7 @@ from dataclasses import dataclass, fields
 from . import params as P
 from .kinematics import leg_ik
 
-__all__ = ["DEFAULT_WALK", "EllipticalWalk", "WalkParams", "WalkParamsError", "joint_speed"]
+__all__ = ["DEFAULT_WALK", "LEARNED_WALK", "EllipticalWalk", "WalkParams", "WalkParamsError", "joint_speed"]
 
 
 class WalkParamsError(ValueError):
@@ -113,6 +113,19 @@ def joint_speed(params: WalkParams, forward: float | None = None, left: float = 
 
 
 DEFAULT_WALK = WalkParams()
+
+LEARNED_WALK = WalkParams(
+    front_width=0.10932264881311121, front_height=0.006139837742843159, rear_width=0.07118468883462391,
+    rear_height=0.005738609757198698, ffo=-0.024408976932710384, fso=-0.022526423931485542,
+    bfo=0.0261701852896647, bso=0.02204726139085675, hf=0.11222776248532651, hb=0.1086581845555412,
+    pg=16, ta=0.9068148697065006)
+"""The best walk CMA-ES learned on the walk trial (issue 15), its turning calibrated.
+
+``python benchmarks/bench_walk_learning.py --save walk.json`` (1000 evaluations x 3 courses,
+CMA-ES seed 2 of 3 learnings per algorithm): 0.554 m/s over 20 fresh courses, no falls
+(the hand-set walk: 0.317 on the same), asking the servos no more than the hand-set walk
+(``walk_trial.MAX_JOINT_SPEED``). Quick low steps (16 joint frames a half step, 6 mm high).
+"""
 
 REPLAN_UNTIL = 0.5  # share of a half step up to which a new command re-plans it (PWalk has
 # no step-complete delay, seed 4.3.1.2); later, it waits for the next half step (4.3.1.1)

@@ -46,7 +46,8 @@ from .world import MujocoWorld
 __all__ = [
     "CORRIDOR_HALF_WIDTH", "COURSE_LENGTH", "DEFAULT_POLICY", "MAX_JOINT_SPEED", "SERVO_EXPLOIT", "START_BOX",
     "TIME_LIMIT", "WALK_BOUNDS",
-    "WalkRun", "in_bounds", "policy_of", "run_course", "top_speed", "walk_of", "walk_time",
+    "Motion", "WalkRun", "in_bounds", "measure_motion", "policy_of", "run_course", "top_speed", "walk_of",
+    "walk_time",
 ]
 
 COURSE_LENGTH = 1.5  # m along the start heading: ~5 s at the hand-set speed, 10 cycles and more
@@ -204,3 +205,44 @@ def walk_time(policy: Sequence[float], seed: int) -> float:
         return TOO_SLOW
     run = run_course(walk, seed)
     return TOO_SLOW if run.seconds is None else run.seconds
+
+
+@dataclass(frozen=True)
+class Motion:
+    """What a walk command did over a run on the spot: robot-frame m/s and rad/s, and falls."""
+
+    forward: float
+    left: float
+    turn: float
+    fell: bool
+
+
+def measure_motion(walk: WalkParams, forward: float, left: float, turn: float, *, seconds: float = 4.0,
+                   seed: int = 3) -> Motion:
+    """Walk (``forward``, ``left``, ``turn``) from the field's centre for ``seconds`` after a 1 s start.
+
+    Velocities are in the robot's frame, frame by frame (a turning robot's sidestep is still
+    ``left``); the command is clamped by the walk's own profile, as a player's would be.
+    """
+    world = MujocoWorld(seed=seed, walk=walk)
+    limits = world.profile(ERS7)
+    robot = world.add_robot(1, 0, (0.0, 0.0, 0.0), limits=limits)
+    assert isinstance(robot, MjRobot)
+    world.place_ball(2.5, 1.6)
+    command = Command(limits)
+    command.walk(forward, left, turn)
+    command.head(0.0, 0.0)
+    for _ in range(round(P.FRAME_RATE)):
+        world.step({1: command})
+    frames = round(seconds / P.FRAME_TIME)
+    ahead = side = spin = 0.0
+    for _ in range(frames):
+        x, y, a = robot.pose
+        world.step({1: command})
+        dx, dy = robot.x - x, robot.y - y
+        c, s = math.cos(a), math.sin(a)
+        ahead += c * dx + s * dy
+        side += -s * dx + c * dy
+        spin += (robot.pose[2] - a + math.pi) % (2 * math.pi) - math.pi
+    t = frames * P.FRAME_TIME
+    return Motion(ahead / t, side / t, spin / t, robot.fallen)

@@ -34,18 +34,18 @@ TINY = _tinysim()
 @pytest.fixture(scope="module")
 def sims():
     register(TINY.SIMULATOR)
-    return {name: simulator(name) for name in ("field2d", "mujoco", "tiny")}
+    return {name: simulator(name) for name in ("field2d", "mujoco", "mujoco-learned", "tiny")}
 
 
 @pytest.mark.parametrize("check", list(CHECKS))
-@pytest.mark.parametrize("name", ["field2d", "mujoco", "tiny"])
+@pytest.mark.parametrize("name", ["field2d", "mujoco", "mujoco-learned", "tiny"])
 def test_every_registered_simulator_passes_every_check(sims, name, check):
     assert check_simulator(sims[name], only=[check]) == [check]
 
 
 def test_registered_names_include_the_built_ins_and_an_in_process_one(sims):
     names = simulator_names()
-    assert names[0] == "field2d" and {"mujoco", "tiny"} <= set(names)
+    assert names[0] == "field2d" and {"mujoco", "mujoco-learned", "tiny"} <= set(names)
 
 
 def _mutant(world_overrides: dict, robot_overrides: dict | None = None) -> Simulator:

@@ -180,3 +180,18 @@ def test_a_learning_without_a_scheduler_imports_no_dask() -> None:
             "print('distributed' in sys.modules, 'scipy' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.split() == ["False", "True"]
+
+
+def test_powell_with_restarts_spends_its_whole_budget_from_rotated_directions() -> None:
+    def flat_then_valley(x: object) -> float:  # no axis alone improves: only x0 + x1 does
+        a, b = x  # type: ignore[misc]
+        return (a + b - 1.0) ** 2 + 10.0 * (a - b) ** 2 if abs(a - b) < 0.5 else 100.0
+
+    rotated = Powell(max_evaluations=300, rotate_seed=4, restarts=True)
+    rotated.setParameters([0.0, 0.0])
+    while (step := rotated.getNextEvaluation())[0] != FINISHED:
+        rotated.setEvaluation(step[0], flat_then_valley(step[1]))
+    assert rotated._next_id == 300 and rotated.runs >= 2
+    assert flat_then_valley(rotated.getBestParameters()) < 1e-6
+    with pytest.raises(AlgorithmError, match="restarts need max_evaluations"):
+        Powell(restarts=True)

@@ -10,9 +10,10 @@ and a chase rate within noise of 4.1's: 548/600 against 539/600 over seeds 0-599
 import math
 import random
 
-from sim.mujoco import MujocoWorld
+from sim.mujoco import DEFAULT_WALK, MujocoWorld
 from sim.mujoco import params as P
 from sim.runner import build_world, load_player
+from skills.contract import ERS7
 from skills.grab import GRAB_TILT, GRABBING_MOUTH_OPEN
 from skills.kick import TurnKick
 from skills.robot import Robot
@@ -26,8 +27,8 @@ CHASE_TRIALS = 50  # the chase is the slow one: about 0.15 s a trial
 GRAB_TRIALS = KICK_TRIALS = 100
 
 
-def _chase(player, seed):
-    world = build_world(player, 1, seed=seed, sim="mujoco")
+def _chase(player, seed, sim="mujoco"):
+    world = build_world(player, 1, seed=seed, sim=sim)
     rng = random.Random(seed)
     half_l, half_w = world.spec.length / 2 - 0.2, world.spec.width / 2 - 0.2
     world.place_ball(rng.uniform(-half_l, half_l), rng.uniform(-half_w, half_w))
@@ -54,11 +55,12 @@ def test_ball_chaser_reaches_the_ball_in_at_least_74_percent_of_50_trials():
     check_rate("ball chaser on MuJoCo reaches the ball", len(reached), CHASE_TRIALS, 0.74, detail)
 
 
-def _grab(seed):
+def _grab(seed, walk=DEFAULT_WALK):
     ball, pose = open_field_start(random.Random(seed))
     root = RunToGrabBall()
-    world = MujocoWorld(seed=seed)
-    body = world.add_robot(1, 0, pose, Robot(root, 1))
+    world = MujocoWorld(seed=seed, walk=walk)
+    limits = world.profile(ERS7)
+    body = world.add_robot(1, 0, pose, Robot(root, 1, limits=limits), limits)
     world.place_ball(*ball)
     for _ in range(12 * 30):
         world.step()
@@ -82,28 +84,28 @@ def test_run_to_grab_ball_holds_the_ball_in_at_least_65_percent_of_100_trials():
                GRAB_TRIALS, 0.65, f"misses {misses}")
 
 
-def holding_world(seed, heading):
+def holding_world(seed, heading, walk=DEFAULT_WALK):
     """A robot at the centre facing ``heading``, the ball taken under its chin by the grab posture.
 
     The ball is put where the robot's own grab leaves it (``HELD_BALL_X``), as field2d's
     skill tests put it in the hold slot.
     """
-    world = MujocoWorld(seed=seed)
-    body = world.add_robot(1, 0, (0.0, 0.0, heading))
+    world = MujocoWorld(seed=seed, walk=walk)
+    body = world.add_robot(1, 0, (0.0, 0.0, heading), limits=world.profile(ERS7))
     world.place_ball(P.HELD_BALL_X * math.cos(heading), P.HELD_BALL_X * math.sin(heading))
     for _ in range(20):
         world.step({1: cmd(head=(0.0, GRAB_TILT), mouth=GRABBING_MOUTH_OPEN)})
     return world, body
 
 
-def _turn_kick(seed):
+def _turn_kick(seed, walk=DEFAULT_WALK):
     rng = random.Random(seed)
-    world, body = holding_world(seed, rng.uniform(-math.pi, math.pi))
+    world, body = holding_world(seed, rng.uniform(-math.pi, math.pi), walk)
     held = body.chin or GRABBING_MOUTH_OPEN - body.mouth > 0.15
     a, d = rng.uniform(-math.pi, math.pi), rng.uniform(1.5, 2.5)
     target = (d * math.cos(a), d * math.sin(a))
     root = TurnKick(target)
-    world.controllers[1] = Robot(root, 1)
+    world.controllers[1] = Robot(root, 1, limits=body.limits)
     start = None
     for _ in range(8 * 30):
         world.step()
