@@ -8,8 +8,9 @@ fresh courses (``SELECT_SEED`` on); ``<alg>_speed_mps`` is the mean of those ove
 learnings. The best of all 9 (no falls on those courses) is then re-measured on another
 ``CHECK`` fresh courses (``REPORT_SEED`` on, never used to choose it): ``learned_speed_mps``
 and ``learned_falls``; ``hand_set_speed_mps`` is the hand-set walk on those same courses.
-``pool_speedup_2_workers``: one CMA-ES learning run with 1 worker, then 2, same seed and
-budget, throughput ratio (same runs: the learning is the same). Writes the learning curves
+``pool_speedup_2_workers``: one CMA-ES learning (220 evaluations) run with 1 worker, then 2,
+same seed and budget, throughput ratio (same runs: the learning is the same), the median of
+``PAIRS`` alternating pairs (``pool_speedup_pairs``). Writes the learning curves
 (mean over the 3 learnings, best speed so far) to ``--curve`` and the best walk (turning
 calibrated) to ``--save``. The last line is JSON.
 
@@ -35,6 +36,7 @@ LEARNINGS = (1, 2, 3)  # learning seeds per algorithm
 CHECK = 20  # fresh courses per re-measurement
 SELECT_SEED = 1_000_000  # fresh courses that choose the best walk (the CLI's --check seeds)
 REPORT_SEED = 2_000_000  # fresh courses that report it
+PAIRS = 5  # alternating 1- and 2-worker timings of the pool speedup
 
 
 def fresh(walk, first: int, n: int = CHECK) -> tuple[float, int]:
@@ -101,14 +103,21 @@ def main(argv: list[str] | None = None) -> int:
             json.dump({"speed_mps": round(learned, 4), "by": f"{name} seed {seed}",
                        "walk": calibrated.__dict__}, f, indent=1)
 
-    budget = max(44, evaluations // 2 // 11 * 11)  # whole CMA-ES generations of 11: at 200 the pool
-    # start-up and the generation ends weighed (1.64 there; 1.79 at 440, --evaluations 880)
-    rates = {}
-    for workers in (1, 2):
-        timed = learn_walk("cmaes", evaluations=budget, runs_per_policy=runs, seed=1, workers=workers)
-        rates[workers] = len(timed.evaluations) / timed.wall_seconds
-    out["pool_speedup_2_workers"] = round(rates[2] / rates[1], 3)
-    print(f"pool: cmaes {budget} evaluations: {rates[1]:.1f} eval/s on 1 worker, {rates[2]:.1f} on 2")
+    # One CMA-ES learning (seed 1) on 1 worker, then on 2: the same runs, so the throughput
+    # ratio is the pool's. This machine is shared and one pair varied from 1.62 to 1.94 at 220
+    # evaluations, so PAIRS alternating pairs are timed and the median ratio reported.
+    budget = 44 if args.quick else 220  # whole CMA-ES generations of 11
+    ratios = []
+    for _ in range(1 if args.quick else PAIRS):
+        rates = {}
+        for workers in (1, 2):
+            timed = learn_walk("cmaes", evaluations=budget, runs_per_policy=runs, seed=1, workers=workers)
+            rates[workers] = len(timed.evaluations) / timed.wall_seconds
+        ratios.append(rates[2] / rates[1])
+        print(f"pool: cmaes {budget} evaluations: {rates[1]:.1f} eval/s on 1 worker, {rates[2]:.1f} on 2: "
+              f"{ratios[-1]:.2f}x")
+    out["pool_speedup_2_workers"] = round(statistics.median(ratios), 3)
+    out["pool_speedup_pairs"] = [round(r, 3) for r in ratios]
 
     write_curve(args.curve, curves, title=f"MuJoCo walk learning: best speed so far (mean of {len(seeds)})",
                 y_label="best speed (m/s, learning courses)", marks={"hand-set": hand})

@@ -7,6 +7,7 @@ import json
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+import pytest
 from rich.console import Console
 
 from sim.cli import main
@@ -72,3 +73,22 @@ def test_bad_options_end_in_one_line_naming_the_option(tmp_path: Path) -> None:
     assert "--resume" in err_text.getvalue() and "no such log" in err_text.getvalue()
     out, err, _, err_text = _consoles()
     assert main(["learn-walk", "--algorithm", "pg,cmaes", "--log", "x.jsonl"], out=out, err=err) == 2
+
+
+def test_a_walk_learning_on_a_dask_cluster_logs_the_same_runs_as_on_local_processes(tmp_path: Path) -> None:
+    distributed = pytest.importorskip("distributed")
+    common = ["learn-walk", "--algorithm", "cmaes", "--evaluations", "11", "--runs-per-policy", "1",
+              "--check", "1", "--curve", str(tmp_path / "c.svg")]
+    out, err, _, _ = _consoles()
+    assert main([*common, "--workers", "2", "--log", str(tmp_path / "local.jsonl")], out=out, err=err) == 0
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=False,
+                                  dashboard_address=None) as cluster:
+        out, err, _, _ = _consoles()
+        argv = [*common, "--scheduler", cluster.scheduler_address, "--log", str(tmp_path / "dask.jsonl")]
+        assert main(argv, out=out, err=err) == 0
+
+    def runs(name: str) -> list[tuple[int, float]]:
+        lines = (tmp_path / name).read_text().splitlines()[1:]
+        return sorted((r["policy_id"], r["value"]) for r in map(json.loads, lines))
+
+    assert runs("dask.jsonl") == runs("local.jsonl") and len(runs("local.jsonl")) == 11
