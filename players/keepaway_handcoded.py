@@ -1,4 +1,4 @@
-"""Keepaway benchmark keepers, 'handcoded' policy: the reference the benchmark compares learners with."""
+"""Keepaway keepers on our earlier hand-coded rule (not the benchmark's: keepaway_published.py is)."""
 
 from actionkit import Action
 from skills.keepaway.baselines import BenchmarkKeeper

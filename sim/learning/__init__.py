@@ -10,7 +10,8 @@ seed) -> value`` function handed to the pool. One concept a module:
 - ``policy_gradient``: Kohl & Stone's policy gradient (ICRA 2004), written here;
 - ``cmaes``: CMA-ES from the ``cma`` package, its ask/tell;
 - ``learn_error``: the seed's LearnError tool (2.9), the variance of one policy's evaluations;
-- ``pool``: the ``EvaluationPool`` on any ``concurrent.futures`` executor or a Dask cluster;
+- ``pool``: the ``EvaluationPool`` on any ``concurrent.futures`` executor or a Dask cluster,
+  and ``run_all``, a sweep (benchmarks, tournaments) on the same executors;
 - ``runlog``: the JSON-lines log of finished runs a stopped learning resumes from;
 - ``rosenbrock``: the offline check of 2.9.
 
@@ -25,7 +26,7 @@ from .algorithm import FINISHED, NOT_READY, AlgorithmError, LearningAlgorithm, P
 from .cmaes import CMAES
 from .learn_error import LearnError
 from .policy_gradient import KOHL_STONE_ETA, KOHL_STONE_POLICIES, PolicyGradient
-from .pool import TOO_SLOW, Evaluate, Evaluation, EvaluationPool, LearningResult, PoolError, run_seed
+from .pool import TOO_SLOW, Evaluate, Evaluation, EvaluationPool, LearningResult, PoolError, run_all, run_seed
 from .powell import Powell
 from .rosenbrock import (
     NOISE,
@@ -43,5 +44,5 @@ __all__ = [
     "AlgorithmError", "Evaluate", "Evaluation", "EvaluationPool", "LearnError", "LearningAlgorithm",
     "LearningResult", "Objective", "OptimiserAdapter", "Policy", "PolicyGradient", "PoolError", "Powell",
     "ResumeError", "RunLog", "RunRecord", "as_policy", "noisy_rosenbrock", "rosenbrock", "rosenbrock_run",
-    "run_seed",
+    "run_all", "run_seed",
 ]

@@ -34,6 +34,7 @@ from concurrent.futures import (
     Executor,
     Future,
     ProcessPoolExecutor,
+    as_completed,
     wait,
 )
 from dataclasses import dataclass, field
@@ -42,7 +43,10 @@ from typing import Any
 from .algorithm import FINISHED, NOT_READY, AlgorithmError, LearningAlgorithm, Policy
 from .runlog import ResumeError, RunLog, RunRecord
 
-__all__ = ["TOO_SLOW", "Evaluate", "Evaluation", "EvaluationPool", "LearningResult", "PoolError", "run_seed"]
+__all__ = [
+    "TOO_SLOW", "Evaluate", "Evaluation", "EvaluationPool", "LearningResult", "PoolError", "run_all",
+    "run_seed",
+]
 
 TOO_SLOW = 1.0e9
 """The score of a run that failed: the seed's "Run too slow" big running time (2.4).
@@ -392,4 +396,73 @@ class _Learning:
             self.log.close()
         self.algorithm.close()
 
+
+
+
+def run_all(fn: Callable[[Any], Any], items: list[Any], *, executor: Executor | None = None,
+            scheduler: str | None = None, workers: int | None = None, max_losses: int = 3,
+            on_done: Callable[[int, Any], None] | None = None) -> list[Any]:
+    """``[fn(item) for item in items]`` on the pool's executors: a sweep, not a learning.
+
+    The same places to run as :class:`EvaluationPool` (``executor``, a Dask ``scheduler``
+    address, or an owned ``ProcessPoolExecutor`` of ``workers``); ``fn`` is module-level so it
+    pickles. An item whose worker is lost is run again (an owned process pool is rebuilt), up
+    to ``max_losses`` times; an exception inside ``fn`` is a :class:`PoolError` naming the
+    item. ``on_done(index, result)`` is called in this process as each finishes. Results are
+    in the order of ``items``.
+    """
+    if executor is not None and scheduler is not None:
+        raise ValueError("give an executor or a scheduler address, not both")
+    client: Any = None
+    owned: ProcessPoolExecutor | None = None
+    if executor is None and scheduler is not None:
+        from distributed import Client
+
+        client = Client(scheduler)  # type: ignore[no-untyped-call]
+        executor = client.get_executor(pure=False)
+    if executor is None:
+        owned = executor = ProcessPoolExecutor(workers or os.cpu_count() or 1)
+    results: dict[int, Any] = {}
+    losses: dict[int, int] = {}
+    try:
+        pending = list(range(len(items)))
+        while pending:
+            futures = {executor.submit(fn, items[i]): i for i in pending}
+            pending = []
+            broken = False
+            for future in as_completed(futures):
+                i = futures[future]
+                try:
+                    results[i] = future.result()
+                except (BrokenExecutor, CancelledError) as exc:
+                    broken |= isinstance(exc, BrokenExecutor)
+                    losses[i] = losses.get(i, 0) + 1
+                    if losses[i] >= max_losses:
+                        raise PoolError(f"run_all: item {i} ({items[i]!r}) lost its worker {losses[i]} "
+                                        f"times, last: {exc!r}") from exc
+                    pending.append(i)
+                    continue
+                except Exception as exc:
+                    if type(exc).__name__ in _LOST_NAMES:
+                        losses[i] = losses.get(i, 0) + 1
+                        if losses[i] >= max_losses:
+                            raise PoolError(f"run_all: item {i} ({items[i]!r}) lost its worker "
+                                            f"{losses[i]} times") from exc
+                        pending.append(i)
+                        continue
+                    raise PoolError(f"run_all: item {i} ({items[i]!r}) failed: {exc!r}") from exc
+                if on_done is not None:
+                    on_done(i, results[i])
+            if broken:
+                if owned is None:
+                    raise PoolError("run_all: the executor broke (a worker process died); pass no executor "
+                                    "to let the pool own a process pool that it rebuilds")
+                _Learning._kill(owned)
+                owned = executor = ProcessPoolExecutor(workers or os.cpu_count() or 1)
+    finally:
+        if owned is not None:
+            owned.shutdown(wait=True, cancel_futures=True)
+        if client is not None:
+            client.close()
+    return [results[i] for i in range(len(items))]
 

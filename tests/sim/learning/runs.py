@@ -41,3 +41,17 @@ def faulty_run(policy: Sequence[float], seed: int) -> float:
     if fault == "hang":
         time.sleep(3600)
     return noisy_rosenbrock(policy, seed)
+
+
+def killing_item(item: int) -> int:
+    """``item * item``, except that the marked item kills its own worker process the first time."""
+    marker = os.environ[KILL_MARKER]
+    with open(marker) as f:
+        target = int(f.read().split()[0])
+    if item == target and not os.path.exists(marker + ".done"):
+        with open(marker + ".done", "w") as f:
+            f.write(str(os.getpid()))
+        os.kill(os.getpid(), signal.SIGKILL)
+    if item < 0:
+        raise ValueError(f"no square of {item} today")
+    return item * item
