@@ -216,16 +216,40 @@ class GetOpen(Skill):
         takers = [o for o in percept.opponents if o.confidence > c.known]
         mates = known_teammates(percept)
 
+        # lane_angle and wrap_angle written out: the same arithmetic, the same spot, fewer calls.
+        bx, by = ball
+        taker_at = [(o.x, o.y) for o in takers]
+        crowd_at = [(t.x, t.y) for t in mates]
+        hypot, atan2, pi = math.hypot, math.atan2, math.pi
+
         def score(p: tuple[float, float]) -> float:
-            d_ball = math.hypot(p[0] - ball[0], p[1] - ball[1])
+            px, py = p
+            d_ball = hypot(px - bx, py - by)
             if d_ball < c.open_ball_clear:
                 return c.open_ruled_out
-            safe = min((math.hypot(p[0] - o.x, p[1] - o.y) for o in takers), default=c.open_safe_cap)
-            lane = min((lane_angle(ball, p, (o.x, o.y)) for o in takers), default=c.open_lane_cap)
-            crowd = min((math.hypot(p[0] - t.x, p[1] - t.y) for t in mates), default=c.open_crowd_cap)
+            safe = lane = c.open_safe_cap
+            if taker_at:
+                to = atan2(py - by, px - bx)
+                safe = lane = math.inf
+                for ox, oy in taker_at:
+                    d = hypot(px - ox, py - oy)
+                    if d < safe:
+                        safe = d
+                    a = abs((to - atan2(oy - by, ox - bx) + pi) % (2 * pi) - pi)
+                    if a < lane:
+                        lane = a
+            else:
+                lane = c.open_lane_cap
+            crowd = c.open_crowd_cap
+            if crowd_at:
+                crowd = math.inf
+                for tx, ty in crowd_at:
+                    d = hypot(px - tx, py - ty)
+                    if d < crowd:
+                        crowd = d
             return (min(safe, c.open_safe_cap) + c.open_lane_weight * min(lane, c.open_lane_cap)
                     + c.open_crowd_weight * min(crowd, c.open_crowd_cap)
-                    - c.open_walk_cost * math.hypot(p[0] - me[0], p[1] - me[1]))
+                    - c.open_walk_cost * hypot(px - me[0], py - me[1]))
 
         self.go.target = max(self.spots, key=score)
         self.runSubState()

@@ -16,7 +16,7 @@ import math
 from dataclasses import dataclass
 from typing import Optional
 
-from .passing import PASSING, lane_margin
+from .passing import PASSING
 
 __all__ = [
     "POSITIONING",
@@ -161,19 +161,50 @@ def open_position(ball: Point, takers: list[Point], me: Point, mates: list[Point
     if previous is not None:
         candidates.append((previous, prm.keep_bonus))
 
+    # The score, with lane_margin and _to_segment (skills.keepaway.passing) written out: the
+    # same arithmetic in the same order (the same spot, bit for bit) without ~10 calls a candidate.
+    pp = PASSING
+    reach, walker, roll, trap = pp.control_reach, pp.taker_speed, pp.pass_speed, pp.trap_time
+    lane_cap, guard_cap, crowd_at = prm.lane_cap, prm.guard_cap, prm.crowd
+    guard_weight, walk_cost, turn_cost = prm.guard_weight, prm.walk_cost, prm.turn_cost
+    bx, by = ball
+    mx, my = me
+    hypot, inf = math.hypot, math.inf
+    face = None if facing is None else math.atan2(facing[1] - by, facing[0] - bx)
+
     def score(p: Point, bonus: float) -> float:
-        if abs(p[0]) > h or abs(p[1]) > h:
-            return -math.inf
-        lane = min(lane_margin(ball, p, coming), prm.lane_cap)
-        guard = min((math.hypot(p[0] - t[0], p[1] - t[1]) for t in takers), default=prm.guard_cap)
-        crowd = sum(max(0.0, prm.crowd - math.hypot(p[0] - m[0], p[1] - m[1])) for m in mates)
-        walk = math.hypot(p[0] - me[0], p[1] - me[1])
+        px, py = p
+        if abs(px) > h or abs(py) > h:
+            return -inf
+        dx, dy = px - bx, py - by
+        length = hypot(dx, dy)
+        margin = inf
+        for tx, ty in coming:
+            if length < 1e-9:
+                s, d = 0.0, hypot(tx - bx, ty - by)
+            else:
+                s = max(0.0, min(length, ((tx - bx) * dx + (ty - by) * dy) / length))
+                d = hypot(tx - (bx + dx * s / length), ty - (by + dy * s / length))
+            along = d - reach - walker * s / roll
+            end = hypot(tx - px, ty - py) - reach - walker * (length / roll + trap)
+            margin = min(margin, along, end)
+        lane = min(margin, lane_cap)
+        guard = guard_cap
+        if takers:
+            guard = inf
+            for tx, ty in takers:
+                g = hypot(px - tx, py - ty)
+                if g < guard:
+                    guard = g
+        crowd = 0.0
+        for ox, oy in mates:
+            crowd += max(0.0, crowd_at - hypot(px - ox, py - oy))
+        walk = hypot(px - mx, py - my)
         turn = 0.0
-        if facing is not None:
-            turn = abs(_wrap(math.atan2(p[1] - ball[1], p[0] - ball[0])
-                             - math.atan2(facing[1] - ball[1], facing[0] - ball[0])))
-        return (lane + prm.guard_weight * min(guard, prm.guard_cap) - crowd - prm.walk_cost * walk
-                - prm.turn_cost * turn + bonus)
+        if face is not None:
+            turn = abs(_wrap(math.atan2(dy, dx) - face))
+        return (lane + guard_weight * min(guard, guard_cap) - crowd - walk_cost * walk
+                - turn_cost * turn + bonus)
 
     best, best_score = None, -math.inf
     for p, bonus in candidates:
