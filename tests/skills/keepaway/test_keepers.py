@@ -7,9 +7,9 @@ from sim.runner import build_world, load_player, play
 from ...rates import check_rate
 
 
-def _passes(seed, seconds=90.0):
-    """(passes, caught by a keeper, referee releases) over one run."""
-    keepers, takers = load_player("players.keepaway"), load_player("players.takers")
+def _passes(seed, seconds=90.0, player="players.keepaway"):
+    """(passes, caught by a keeper, referee releases) over one run of ``player``'s keepers."""
+    keepers, takers = load_player(player), load_player("players.takers")
     world = build_world(keepers, 0, takers, 0, seed=seed, task="keepaway-3v2")
     state = {"pass": False, "passes": 0, "caught": 0, "released": 0, "held": set()}
 
