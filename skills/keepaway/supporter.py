@@ -1,9 +1,9 @@
 """The keepaway supporter (seed 001, 4.2.2, 4.4.2-4.4.4): get open, watch, expect passes.
 
-A supporter stands where the seed's positioning says (right triangle, marking, hanging
-back, corners) against one taker; against two, right-triangle spots and rings around the
-ball checked for a lane clear of both takers as they will be in 1 s (``open_position``),
-head alternating between ball and opponent, mouth shut. On an "expect" message it runs to
+A supporter stands on right-triangle spots and rings around the ball checked for a lane
+clear of every taker as they will be in 1 s (``open_position``; 2 v 1 as 3 v 2), or where the
+seed's positioning says (right triangle, marking, hanging back, corners) while it knows of
+no taker; head alternating between ball and opponent, mouth shut. On an "expect" message it runs to
 where the pass should land and, once the ball is seen, traps it (ExpectBallFromTeammate,
 4.4.3: ``pass_distance`` ahead of the passer, 2 s).
 
@@ -126,15 +126,17 @@ class Supporter(Skill):
         me = (percept.pose.x, percept.pose.y)
         side = self.keeper.side()
         takers = [(o.x, o.y) for o in estimates]
-        if self.keeper.taker_count < 2 or not takers:
-            # One taker (2 v 1), or none known: the seed's positioning as it stands.
+        if not takers:
+            # No taker known: the seed's positioning as it stands.
             self.spot = None
             self.position.target = support_position(ball, (opponent.x, opponent.y) if opponent else None,
                                                     self.keeper.region, me, side)
         else:
-            # Two takers (3 v 2): right-triangle spots checked for a lane clear of both as they
-            # come at the ball (marking a far taker, the seed's choice, kept lanes shut: 10 seeds
-            # x 300 s, 11.4 -> 11.9 s without it; judging lanes against the coming takers: 12.8 s).
+            # Right-triangle spots checked for a lane clear of every taker as they come at the
+            # ball (3 v 2: marking a far taker, the seed's choice, kept lanes shut: 10 seeds x 300 s,
+            # 11.4 -> 11.9 s without it; judging lanes against the coming takers: 12.8 s). 2 v 1
+            # too since issue 16 (40 seeds x 300 s: 13.10 -> 13.56 s, and 12.67 -> 13.68 s at 30 %
+            # radio loss, against the seed's positioning).
             mates = [(t.x, t.y) for t in known_teammates(percept)
                      if math.hypot(t.x - ball[0], t.y - ball[1]) > p.other_supporter]  # the other supporters
             self.spot = open_position(ball, takers, me, mates, self.keeper.region, self.spot, side,
