@@ -139,6 +139,8 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="2 seeds x 60 s per cell")
     parser.add_argument("--seeds", type=int, default=40)
+    parser.add_argument("--first-seed", type=int, default=0,
+                        help="the first seed played (tune on seeds you do not report)")
     parser.add_argument("--seconds", type=float, default=300.0, help="game time per seed")
     parser.add_argument("--tasks", nargs="+", choices=TASKS, default=list(TASKS), help="only these tasks")
     parser.add_argument("--losses", nargs="+", type=float, default=list(LOSSES),
@@ -154,7 +156,7 @@ def main(argv: list[str] | None = None) -> int:
     tasks, losses, policies = tuple(args.tasks), tuple(args.losses), tuple(args.policies)
     cells = [(task, loss, name) for task in tasks for loss in losses for name in policies]
     jobs = [(task, loss, name, seed, seconds, args.why)
-            for task, loss, name in cells for seed in range(seeds)]
+            for task, loss, name in cells for seed in range(args.first_seed, args.first_seed + seeds)]
     console = Console(stderr=True)
     start = time.perf_counter()
     with Progress(console=console, transient=True) as bar:
