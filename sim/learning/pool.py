@@ -434,7 +434,10 @@ def run_all(fn: Callable[[Any], Any], items: list[Any], *, executor: Executor | 
                 i = futures[future]
                 try:
                     results[i] = future.result()
-                except (BrokenExecutor, CancelledError) as exc:
+                except Exception as exc:
+                    if not (isinstance(exc, (BrokenExecutor, CancelledError))
+                            or type(exc).__name__ in _LOST_NAMES):
+                        raise PoolError(f"run_all: item {i} ({items[i]!r}) failed: {exc!r}") from exc
                     broken |= isinstance(exc, BrokenExecutor)
                     losses[i] = losses.get(i, 0) + 1
                     if losses[i] >= max_losses:
@@ -442,15 +445,6 @@ def run_all(fn: Callable[[Any], Any], items: list[Any], *, executor: Executor | 
                                         f"times, last: {exc!r}") from exc
                     pending.append(i)
                     continue
-                except Exception as exc:
-                    if type(exc).__name__ in _LOST_NAMES:
-                        losses[i] = losses.get(i, 0) + 1
-                        if losses[i] >= max_losses:
-                            raise PoolError(f"run_all: item {i} ({items[i]!r}) lost its worker "
-                                            f"{losses[i]} times") from exc
-                        pending.append(i)
-                        continue
-                    raise PoolError(f"run_all: item {i} ({items[i]!r}) failed: {exc!r}") from exc
                 if on_done is not None:
                     on_done(i, results[i])
             if broken:

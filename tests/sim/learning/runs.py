@@ -19,15 +19,23 @@ KILL_MARKER = "ACTIONKIT_TEST_KILL_MARKER"  # a path: the run whose seed is in i
 FAULTS = "ACTIONKIT_TEST_FAULTS"  # JSON {seed: "nan" | "raise" | "hang"}
 
 
-def killing_run(policy: Sequence[float], seed: int) -> float:
-    """A noisy Rosenbrock run, except that the marked run kills its own worker process the first time."""
+def _kill_once_if(marked: bool) -> None:
+    """Kill this worker process, the first time a marked run comes (KILL_MARKER.done says it came)."""
     marker = os.environ[KILL_MARKER]
-    with open(marker) as f:
-        target = int(f.read().split()[0])
-    if seed == target and not os.path.exists(marker + ".done"):
+    if marked and not os.path.exists(marker + ".done"):
         with open(marker + ".done", "w") as f:
             f.write(str(os.getpid()))
         os.kill(os.getpid(), signal.SIGKILL)
+
+
+def _target() -> int:
+    with open(os.environ[KILL_MARKER]) as f:
+        return int(f.read().split()[0])
+
+
+def killing_run(policy: Sequence[float], seed: int) -> float:
+    """A noisy Rosenbrock run, except that the marked run kills its own worker process the first time."""
+    _kill_once_if(seed == _target())
     return noisy_rosenbrock(policy, seed)
 
 
@@ -45,13 +53,7 @@ def faulty_run(policy: Sequence[float], seed: int) -> float:
 
 def killing_item(item: int) -> int:
     """``item * item``, except that the marked item kills its own worker process the first time."""
-    marker = os.environ[KILL_MARKER]
-    with open(marker) as f:
-        target = int(f.read().split()[0])
-    if item == target and not os.path.exists(marker + ".done"):
-        with open(marker + ".done", "w") as f:
-            f.write(str(os.getpid()))
-        os.kill(os.getpid(), signal.SIGKILL)
+    _kill_once_if(item == _target())
     if item < 0:
         raise ValueError(f"no square of {item} today")
     return item * item
