@@ -397,13 +397,14 @@ def test_the_real_time_factor_keeps_two_significant_digits(factor, text):
 
 
 def test_the_events_list_says_how_many_more_and_lists_all_on_request(capsys):
+    # 120 s: 14 events (episode ends and resets); the 2v1 keepers hold the ball longer since issue 16
     code, out, err = _run_cli(capsys, "run", "players/keepaway.py", "--task", "keepaway-2v1",
-                              "--seconds", "60", "--seed", "1")
+                              "--seconds", "120", "--seed", "1")
     events = int(re.search(r"(\d+) events", out).group(1))
     assert events > 10
     assert f"... and {events - 10} more events (--events all lists them)" in out
     code, out, err = _run_cli(capsys, "run", "players/keepaway.py", "--task", "keepaway-2v1",
-                              "--seconds", "60", "--seed", "1", "--events", "all")
+                              "--seconds", "120", "--seed", "1", "--events", "all")
     assert len(re.findall(r"^  frame \d+:", out, flags=re.M)) == events and "more events" not in out
 
 
