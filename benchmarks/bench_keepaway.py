@@ -15,6 +15,7 @@ ratios ``ratio_<task>[_loss30]_vs_<baseline>`` with ``_ci_low`` and ``_ci_high``
 Run: python benchmarks/bench_keepaway.py [--quick] [--seeds N] [--seconds S] [--workers W | --scheduler A]
      [--tasks keepaway-3v2] [--losses 0 0.3] [--policies ours published_matched]  (a subset of cells)
      [--why]  (also: what ended the episodes, per cell; see EndWatch)
+     [--first-seed 1000]  (tune on seeds you do not report) [--save-episodes FILE]  (per seed, per cell)
 """
 
 from __future__ import annotations
@@ -151,6 +152,8 @@ def main(argv: list[str] | None = None) -> int:
     where.add_argument("--workers", type=int, default=None, help="worker processes (default one per core)")
     where.add_argument("--scheduler", default=None, help="a Dask scheduler address to run the games on")
     parser.add_argument("--why", action="store_true", help="also print what ended the episodes")
+    parser.add_argument("--save-episodes", metavar="FILE",
+                        help="write every seed's episode durations per cell (JSON), for paired comparisons")
     args = parser.parse_args(argv)
     seeds, seconds = (2, 60.0) if args.quick else (args.seeds, args.seconds)
     tasks, losses, policies = tuple(args.tasks), tuple(args.losses), tuple(args.policies)
@@ -171,6 +174,11 @@ def main(argv: list[str] | None = None) -> int:
         if summary is not None:
             watches[(task, loss, name)].append(summary)
     results = {cell: mean_ci([e for seed in runs for e in seed]) for cell, runs in per_seed.items()}
+    if args.save_episodes:
+        seeds_played = list(range(args.first_seed, args.first_seed + seeds))
+        saved = {f"{task} {loss:g} {name}": runs for (task, loss, name), runs in per_seed.items()}
+        with open(args.save_episodes, "w") as f:
+            json.dump({"seeds": seeds_played, "seconds_per_seed": seconds, "cells": saved}, f)
     table = Table(title=f"keepaway on field2d: mean episode (s), {seeds} seeds x {seconds:.0f} s per cell")
     table.add_column("task")
     table.add_column("radio loss")
