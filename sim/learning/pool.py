@@ -197,6 +197,29 @@ class EvaluationPool:
         return _Learning(self, algorithm).run()
 
 
+def _open_executor(executor: Executor | None, scheduler: str | None,
+                   workers: int | None) -> tuple[Executor, ProcessPoolExecutor | None, Any, int]:
+    """Where runs go: (executor, the process pool we own or None, the Dask client or None, runs at once).
+
+    ``executor`` as given (the caller owns it), else a Dask client of ``scheduler`` (``distributed``
+    imported only then), else a ``ProcessPoolExecutor`` of ``workers`` (default one per core).
+    """
+    if executor is not None and scheduler is not None:
+        raise ValueError("give an executor or a scheduler address, not both")
+    if executor is not None:
+        capacity = workers or getattr(executor, "_max_workers", None) or os.cpu_count() or 1
+        return executor, None, None, int(capacity)
+    if scheduler is not None:
+        from distributed import Client  # only a Dask run needs distributed installed
+
+        client: Any = Client(scheduler)  # type: ignore[no-untyped-call]
+        threads = sum(client.nthreads().values())
+        return client.get_executor(pure=False), None, client, workers or max(1, threads)
+    count = workers or os.cpu_count() or 1
+    owned = ProcessPoolExecutor(count)
+    return owned, owned, None, count
+
+
 class _Learning:
     """One ``EvaluationPool.learn`` call: its executor, queues and log."""
 
@@ -348,18 +371,9 @@ class _Learning:
 
     def _open_executor(self) -> tuple[Executor, int]:
         pool = self.pool
-        if pool.executor is not None:
-            workers = pool.workers or getattr(pool.executor, "_max_workers", None) or os.cpu_count() or 1
-            return pool.executor, int(workers)
-        if pool.scheduler is not None:
-            from distributed import Client  # only a Dask learning needs distributed installed
-
-            self.client = Client(pool.scheduler)  # type: ignore[no-untyped-call]
-            threads = sum(self.client.nthreads().values())
-            return self.client.get_executor(pure=False), pool.workers or max(1, threads)
-        workers = pool.workers or os.cpu_count() or 1
-        self.owned = ProcessPoolExecutor(workers)
-        return self.owned, workers
+        executor, self.owned, self.client, capacity = _open_executor(pool.executor, pool.scheduler,
+                                                                     pool.workers)
+        return executor, capacity
 
     def _rebuild(self) -> None:
         """Replace a broken (or stuck) owned process pool; the runs it held go back in the queue."""
@@ -411,17 +425,7 @@ def run_all(fn: Callable[[Any], Any], items: list[Any], *, executor: Executor | 
     item. ``on_done(index, result)`` is called in this process as each finishes. Results are
     in the order of ``items``.
     """
-    if executor is not None and scheduler is not None:
-        raise ValueError("give an executor or a scheduler address, not both")
-    client: Any = None
-    owned: ProcessPoolExecutor | None = None
-    if executor is None and scheduler is not None:
-        from distributed import Client
-
-        client = Client(scheduler)  # type: ignore[no-untyped-call]
-        executor = client.get_executor(pure=False)
-    if executor is None:
-        owned = executor = ProcessPoolExecutor(workers or os.cpu_count() or 1)
+    executor, owned, client, count = _open_executor(executor, scheduler, workers)
     results: dict[int, Any] = {}
     losses: dict[int, int] = {}
     try:
@@ -452,7 +456,7 @@ def run_all(fn: Callable[[Any], Any], items: list[Any], *, executor: Executor | 
                     raise PoolError("run_all: the executor broke (a worker process died); pass no executor "
                                     "to let the pool own a process pool that it rebuilds")
                 _Learning._kill(owned)
-                owned = executor = ProcessPoolExecutor(workers or os.cpu_count() or 1)
+                owned = executor = ProcessPoolExecutor(count)
     finally:
         if owned is not None:
             owned.shutdown(wait=True, cancel_futures=True)
