@@ -143,6 +143,17 @@ def _command(limits: RobotLimits) -> Command:
     return c
 
 
+def _one_robot(walk: WalkParams, seed: int, pose: tuple[float, float, float]) -> tuple[MujocoWorld, MjRobot,
+                                                                                     RobotLimits]:
+    """A world of one robot on ``walk`` at ``pose``, its profile the walk's, the ball out of the way."""
+    world = MujocoWorld(seed=seed, walk=walk)
+    limits = world.profile(ERS7)
+    robot = world.add_robot(1, 0, pose, limits=limits)
+    assert isinstance(robot, MjRobot)
+    world.place_ball(2.5, 1.6)  # in a corner
+    return world, robot, limits
+
+
 @dataclass(frozen=True)
 class WalkRun:
     """One walk over the course: ``seconds`` to finish it, or None with why it failed."""
@@ -163,11 +174,7 @@ def run_course(walk: WalkParams, seed: int) -> WalkRun:
     rng = random.Random(seed)
     (x_lo, x_hi), (y_lo, y_hi), (a_lo, a_hi) = START_BOX
     pose = (rng.uniform(x_lo, x_hi), rng.uniform(y_lo, y_hi), rng.uniform(a_lo, a_hi))
-    world = MujocoWorld(seed=seed, walk=walk)
-    limits = world.profile(ERS7)
-    robot = world.add_robot(1, 0, pose, limits=limits)
-    assert isinstance(robot, MjRobot)
-    world.place_ball(2.5, 1.6)  # out of the way, in a corner
+    world, robot, limits = _one_robot(walk, seed, pose)
     world.build()
     x0, y0 = robot.x, robot.y
     c, s = math.cos(pose[2]), math.sin(pose[2])
@@ -224,11 +231,7 @@ def measure_motion(walk: WalkParams, forward: float, left: float, turn: float, *
     Velocities are in the robot's frame, frame by frame (a turning robot's sidestep is still
     ``left``); the command is clamped by the walk's own profile, as a player's would be.
     """
-    world = MujocoWorld(seed=seed, walk=walk)
-    limits = world.profile(ERS7)
-    robot = world.add_robot(1, 0, (0.0, 0.0, 0.0), limits=limits)
-    assert isinstance(robot, MjRobot)
-    world.place_ball(2.5, 1.6)
+    world, robot, limits = _one_robot(walk, seed, (0.0, 0.0, 0.0))
     command = Command(limits)
     command.walk(forward, left, turn)
     command.head(0.0, 0.0)
