@@ -34,13 +34,13 @@ from typing import Any, Optional
 from actionkit import Decision
 
 from ..contract import Percept
-from ..radio_keys import EXPECT, RESET
+from ..radio_keys import RESET
 from ..robot import RobotInfo
 from ..skill import Skill
 from .attacker import Attacker
 from .common import HoldSense, ball_point, known_teammates
 from .receive import ball_velocity, reach_frames
-from .supporter import Supporter
+from .supporter import Supporter, expect_message, heard_expect
 from .token import TokenAgent, token_messages
 
 __all__ = ["KEEPER", "Keeper", "KeeperParams"]
@@ -105,7 +105,7 @@ class Keeper(Skill):
     def pass_to(self, receiver: int) -> None:
         """The pass is away: tell the receiver where to expect it and give it the token."""
         pose = self.frame.percept.pose
-        self.frame.command.say({EXPECT: [receiver, round(pose.x, 2), round(pose.y, 2), round(pose.theta, 2)]})
+        self.frame.command.say(expect_message(receiver, pose))
         self.token.give(receiver)
         self._passed_at = self.frame.percept.frame
         self.last_passer = (pose.x, pose.y)
@@ -134,11 +134,9 @@ class Keeper(Skill):
     def _hear(self, payload: Any, now: int) -> None:
         if isinstance(payload, dict) and RESET in payload and now - self._reset_at > KEEPER.reset_handover:
             self._reset_at = now  # a teammate saw the episode reset
-        if isinstance(payload, dict) and EXPECT in payload:
-            try:
-                to, x, y, heading = payload[EXPECT]
-            except (TypeError, ValueError):
-                return
+        heard = heard_expect(payload)
+        if heard is not None:
+            to, x, y, heading = heard
             self.last_passer = (float(x), float(y))  # the receiver will face back toward here
             if to == self.number:
                 self.supporter.expect_pass(float(x), float(y), float(heading))

@@ -28,7 +28,6 @@ from typing import Any
 from actionkit import Decision
 
 from ..contract import FRAME_RATE, HOLD_LIMIT, Percept
-from ..radio_keys import EXPECT
 from ..runtograb import RunToGrabBall
 from ..skill import Skill
 from .attacker import ATTACKER
@@ -36,9 +35,8 @@ from .baselines import BASELINES, POLICIES, choose, decision_frames
 from .common import BlockingHold, GetOpen, HoldSense, nearest_to_ball, taker_points
 from .pass_choice import PASS_CHOICE
 from .passing import PASSING, WalkingPass
-from .positioning import POSITIONING
 from .receive import TrapBall
-from .supporter import ExpectBallFromTeammate
+from .supporter import ExpectBallFromTeammate, expect_message, heard_expect
 
 __all__ = ["MatchedKeeper"]
 
@@ -119,26 +117,15 @@ class MatchedKeeper(Skill):
     def _announce(self, percept: Percept) -> None:
         """As the tap fires, tell the receiver where the pass comes from (once per pass)."""
         if self.kick.fired and not self.announced:
-            pose = percept.pose
             try:
-                self.frame.command.say({EXPECT: [self.kick.receiver, round(pose.x, 2), round(pose.y, 2),
-                                                 round(pose.theta, 2)]})
+                self.frame.command.say(expect_message(self.kick.receiver, percept.pose))
             except ValueError:
                 return  # radio full this frame: said next frame
             self.announced = True
 
     def _hear(self, radio: Any) -> None:
         for message in radio:
-            payload = message.payload
-            if not (isinstance(payload, dict) and EXPECT in payload):
-                continue
-            try:
-                to, x, y, heading = payload[EXPECT]
-            except (TypeError, ValueError):
-                continue
-            if to == self.number:
-                d = POSITIONING.pass_distance
-                self.expect.landing = (float(x) + d * math.cos(float(heading)),
-                                       float(y) + d * math.sin(float(heading)))
+            heard = heard_expect(message.payload)
+            if heard is not None and heard[0] == self.number:
+                self.expect.from_passer(float(heard[1]), float(heard[2]), float(heard[3]))
                 self.expecting = True
-

@@ -15,14 +15,15 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Optional
+from typing import TYPE_CHECKING, Any, Optional
 
 from actionkit import Decision
 
 from ..chase import look_at_ball
-from ..contract import FRAME_RATE
+from ..contract import FRAME_RATE, Pose
 from ..holdturn import hold_ball
 from ..positioning import wrap_angle
+from ..radio_keys import EXPECT
 from ..skill import Skill
 from .common import GoTo, ball_point, known_teammates, nearest_to_ball, taker_estimates
 from .positioning import POSITIONING, open_position, support_position
@@ -31,7 +32,9 @@ from .receive import RECEIVE, TrapBall, ball_velocity
 if TYPE_CHECKING:
     from .keeper import Keeper
 
-__all__ = ["SUPPORTER", "ExpectBallFromTeammate", "Supporter", "SupporterParams"]
+__all__ = [
+    "SUPPORTER", "ExpectBallFromTeammate", "Supporter", "SupporterParams", "expect_message", "heard_expect",
+]
 
 
 @dataclass(frozen=True)
@@ -56,6 +59,22 @@ class SupporterParams:
 SUPPORTER = SupporterParams()
 
 
+def expect_message(receiver: int, pose: Pose) -> dict[str, Any]:
+    """What a passer says as its tap fires: ``{EXPECT: [receiver, x, y, heading]}`` (its pose)."""
+    return {EXPECT: [receiver, round(pose.x, 2), round(pose.y, 2), round(pose.theta, 2)]}
+
+
+def heard_expect(payload: Any) -> Optional[tuple[Any, Any, Any, Any]]:
+    """(receiver, x, y, heading) of an ``expect_message`` payload, None for any other payload."""
+    if not (isinstance(payload, dict) and EXPECT in payload):
+        return None
+    try:
+        to, x, y, heading = payload[EXPECT]
+    except (TypeError, ValueError):
+        return None
+    return to, x, y, heading
+
+
 class ExpectBallFromTeammate(Skill):
     """Run to where a pass should land (4.4.3); once the ball is seen, meet it (TrapBall).
 
@@ -71,6 +90,11 @@ class ExpectBallFromTeammate(Skill):
 
     def beginAction(self) -> None:
         self.subState = self.go
+
+    def from_passer(self, x: float, y: float, heading: float) -> None:
+        """The pass comes from (x, y) facing ``heading``: it lands ``pass_distance`` ahead of there."""
+        distance = POSITIONING.pass_distance
+        self.landing = (x + distance * math.cos(heading), y + distance * math.sin(heading))
 
     def decideNextAction(self) -> Decision:
         p = SUPPORTER
@@ -103,8 +127,7 @@ class Supporter(Skill):
         self.spot: Optional[tuple[float, float]] = None  # the open spot chosen last frame
 
     def expect_pass(self, x: float, y: float, heading: float) -> None:
-        distance = POSITIONING.pass_distance
-        self.expect.landing = (x + distance * math.cos(heading), y + distance * math.sin(heading))
+        self.expect.from_passer(x, y, heading)
         self.expecting = True
         self.subState = self.expect
 
