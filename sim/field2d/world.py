@@ -29,6 +29,7 @@ _DEFAULT_SPEC = FieldSpec()
 # The ball's state read from Chipmunk directly (pymunk's getters wrap each in a Vec2d).
 _get_position: Final = _cp.cpBodyGetPosition
 _get_velocity: Final = _cp.cpBodyGetVelocity
+_space_step: Final = _cp.cpSpaceStep
 
 
 class Field2D(World):
@@ -113,9 +114,12 @@ class Field2D(World):
 
     def _physics(self) -> None:
         dt = FRAME_TIME / self.substeps
-        step = self.space.step
-        for _ in range(self.substeps):
-            step(dt)
+        space = self.space
+        space.step(dt)  # pymunk's step: its checks of new bodies, and anything queued while locked
+        cp_space = space._space
+        for _ in range(self.substeps - 1):
+            _space_step(cp_space, dt)  # the same Chipmunk step without pymunk's bookkeeping: nothing
+            # is added, removed or queued between the substeps of a frame
         ball = self.ball
         for robot in self.bodies:
             robot.after_physics(ball, FRAME_TIME)
@@ -127,6 +131,9 @@ class Field2D(World):
     def physics_only(self, frames: int) -> None:
         """Step just the physics, as a baseline (no sensing, no behaviour, no referee)."""
         dt = FRAME_TIME / self.substeps
-        step = self.space.step
-        for _ in range(frames * self.substeps):
-            step(dt)
+        space = self.space
+        for _frame in range(frames):
+            space.step(dt)  # as ``_physics`` steps
+            cp_space = space._space
+            for _ in range(self.substeps - 1):
+                _space_step(cp_space, dt)

@@ -12,6 +12,7 @@ hot reload of an edited value takes effect at once.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from typing import Optional
@@ -154,29 +155,50 @@ def open_position(ball: Point, takers: list[Point], me: Point, mates: list[Point
         nearest = min(takers, key=lambda t: math.hypot(t[0] - ball[0], t[1] - ball[1]))
         for corner in (_triangle(ball, nearest, me, s, region) for s in (side, 1 - side)):
             candidates.append((corner, prm.triangle_bonus))
-    for radius in prm.open_radii:
-        for i in range(round(2 * math.pi / prm.open_step)):
-            a = i * prm.open_step
-            candidates.append(((ball[0] + radius * math.cos(a), ball[1] + radius * math.sin(a)), 0.0))
+    bx, by = ball
+    candidates.extend(((bx + ox, by + oy), 0.0) for ox, oy in _ring_offsets(prm.open_radii, prm.open_step))
     if previous is not None:
         candidates.append((previous, prm.keep_bonus))
 
     # The score, with lane_margin and _to_segment (skills.keepaway.passing) written out: the
-    # same arithmetic in the same order (the same spot, bit for bit) without ~10 calls a candidate.
+    # same arithmetic in the same order (the same spot, bit for bit) without ~10 calls a
+    # candidate. The lane, the dearest term, is only worked out for a candidate that could
+    # still win with the best lane there is (``lane_cap``): rounding is monotonic, so the
+    # score with the lane is never above the score with ``lane_cap``, and the spot chosen
+    # is the one the full scoring chooses.
     pp = PASSING
     reach, walker, roll, trap = pp.control_reach, pp.taker_speed, pp.pass_speed, pp.trap_time
     lane_cap, guard_cap, crowd_at = prm.lane_cap, prm.guard_cap, prm.crowd
     guard_weight, walk_cost, turn_cost = prm.guard_weight, prm.walk_cost, prm.turn_cost
-    bx, by = ball
     mx, my = me
     hypot, inf = math.hypot, math.inf
     face = None if facing is None else math.atan2(facing[1] - by, facing[0] - bx)
+    best_guard = guard_weight * guard_cap
 
-    def score(p: Point, bonus: float) -> float:
-        px, py = p
+    def score(px: float, py: float, bonus: float, floor: float) -> float:
+        """The candidate's score, or -inf once it cannot beat ``floor``."""
         if abs(px) > h or abs(py) > h:
             return -inf
+        walk = hypot(px - mx, py - my)
+        if lane_cap + best_guard - 0.0 - walk_cost * walk - 0.0 + bonus < floor:
+            return -inf  # cannot reach floor even if clear of everything but the walk
         dx, dy = px - bx, py - by
+        guard = guard_cap
+        if takers:
+            guard = inf
+            for tx, ty in takers:
+                g = hypot(px - tx, py - ty)
+                if g < guard:
+                    guard = g
+        crowd = 0.0
+        for ox, oy in mates:
+            crowd += max(0.0, crowd_at - hypot(px - ox, py - oy))
+        turn = 0.0
+        if face is not None:
+            turn = abs(_wrap(math.atan2(dy, dx) - face))
+        kept = guard_weight * min(guard, guard_cap)
+        if lane_cap + kept - crowd - walk_cost * walk - turn_cost * turn + bonus < floor:
+            return -inf  # cannot reach floor even with the clearest lane
         length = hypot(dx, dy)
         margin = inf
         for tx, ty in coming:
@@ -188,30 +210,24 @@ def open_position(ball: Point, takers: list[Point], me: Point, mates: list[Point
             along = d - reach - walker * s / roll
             end = hypot(tx - px, ty - py) - reach - walker * (length / roll + trap)
             margin = min(margin, along, end)
-        lane = min(margin, lane_cap)
-        guard = guard_cap
-        if takers:
-            guard = inf
-            for tx, ty in takers:
-                g = hypot(px - tx, py - ty)
-                if g < guard:
-                    guard = g
-        crowd = 0.0
-        for ox, oy in mates:
-            crowd += max(0.0, crowd_at - hypot(px - ox, py - oy))
-        walk = hypot(px - mx, py - my)
-        turn = 0.0
-        if face is not None:
-            turn = abs(_wrap(math.atan2(dy, dx) - face))
-        return (lane + guard_weight * min(guard, guard_cap) - crowd - walk_cost * walk
-                - turn_cost * turn + bonus)
+        return min(margin, lane_cap) + kept - crowd - walk_cost * walk - turn_cost * turn + bonus
 
-    best, best_score = None, -math.inf
-    for p, bonus in candidates:
-        value = score(p, bonus)
+    # The spot kept from last frame usually wins (keep_bonus): its score is a floor no
+    # candidate below it can be chosen from; the rest are scored in order, first best wins.
+    floor = -inf if previous is None else score(previous[0], previous[1], prm.keep_bonus, -inf)
+    best, best_score = None, -inf
+    for (px, py), bonus in candidates:
+        value = score(px, py, bonus, floor if floor > best_score else best_score)
         if value > best_score:
-            best, best_score = p, value
+            best, best_score = (px, py), value
     return best if best is not None else clamp_to_region(ball, region, prm.open_inset)
+
+
+@functools.lru_cache(maxsize=8)
+def _ring_offsets(radii: tuple[float, ...], step: float) -> tuple[Point, ...]:
+    """The open-spot candidates around the ball, as offsets from it: each ring, ``step`` apart."""
+    return tuple((radius * math.cos(i * step), radius * math.sin(i * step))
+                 for radius in radii for i in range(round(2 * math.pi / step)))
 
 
 def _wrap(a: float) -> float:
