@@ -61,6 +61,8 @@ class CommonParams:
     open_crowd_weight: float = 0.3  # per metre from the nearest teammate ...
     open_crowd_cap: float = 1.0  # m: ... counted up to this (and this with no teammate known)
     open_walk_cost: float = 0.25  # per metre to walk there
+    open_every: int = 3  # frames between GetOpen's choices: the benchmark's players act once a 100 ms
+    # server cycle (as its keepers decide, ``BaselinesParams.published_decision_frames``)
     block_gain: float = 1.5  # BlockingHold's turn gain (BlockingDog, 4.3.2.7; 0f65ae1) ...
     block_dead_band: float = 0.3  # rad: ... and the error under which it stands still (0f65ae1)
 
@@ -198,7 +200,9 @@ class GetOpen(Skill):
     """Stand where a pass can reach this robot safely: the benchmark's GetOpen, simplified.
 
     Candidates on a 3 x 3 grid inside the region; score = distance to the nearest taker
-    (capped) + openness of the lane from the ball - a little for the walk there.
+    (capped) + openness of the lane from the ball - a little for the walk there. The spot is
+    chosen on the first frame of a run and every ``open_every`` frames after; the walk
+    there runs every frame.
     """
 
     def __init__(self, region: float, name: Optional[str] = None) -> None:
@@ -209,10 +213,13 @@ class GetOpen(Skill):
         self.subState = self.go
 
     def decideNextAction(self) -> Decision:
+        c = COMMON
+        if (self.counter - 1) % c.open_every:
+            self.runSubState()  # on to the spot chosen last
+            return None
         percept = self.frame.percept
         ball = ball_point(percept)
         me = (percept.pose.x, percept.pose.y)
-        c = COMMON
         takers = [o for o in percept.opponents if o.confidence > c.known]
         mates = known_teammates(percept)
 

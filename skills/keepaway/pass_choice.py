@@ -55,7 +55,8 @@ class PassChoiceParams:
     drop_frames: int = 20  # frames a receiver whose started pass was given up is not chosen again
     carry_sway: float = math.radians(60)  # carrying away may bend this far toward the best receiver
     lane_closed: float = -0.1  # m of lane margin under which a started pass is given up ...
-    lane_open: float = 0.0  # m of lane margin over which SmartPassing passes ...
+    lane_open: float = 0.1  # m of lane margin over which SmartPassing passes (0.0 -> 0.1: see
+    # AttackerParams.pass_after) ...
     lane_panic: float = -0.05  # ... and a panicking holder
     carry_when: float = 1.0  # m: a taker this near makes the holder walk away as it turns
     min_pass: float = 1.0  # m: a tap (1.3 m/s) to a nearer teammate arrives too fast to trap
