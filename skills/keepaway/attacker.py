@@ -50,8 +50,8 @@ class AttackerParams:
     panic_band: tuple[float, float] = (0.60, 0.75)  # m, opponent distance: Panic below 0.60, back above 0.75
     pass_band: tuple[float, float] = (0.95, 1.20)  # m: SmartPassing below 0.95, Normal above 1.20
     pass_after: float = 1.0  # s holding with the takers far: start passing (the referee takes the ball
-    # at 3 s; 1.6 -> 1.0 s with lane_open 0.0 -> 0.1 m, tuned on seeds 1000-1039 x 300 s: 3v2 16.51 -> 18.01 s,
-    # 2v1 13.82 -> 14.54 s; 0.7-1.3 s all gave 17.9-18.3 s on 3v2)
+    # at 3 s; 1.6 -> 1.0 s with lane_open 0.0 -> 0.1 m, tuned on seeds 1000-1039 x 300 s: 3v2
+    # 16.51 -> 18.01 s, 2v1 13.82 -> 14.54 s; 0.7-1.3 s all gave 17.9-18.3 s on 3v2)
     lane_good: float = 0.2  # m of lane margin from which passes are caught ~90 % of the time (by traces) ...
     closing_lookahead: float = 1.0  # s: ... a holder in Normal passes once its best lane would fall below
     # it by then
