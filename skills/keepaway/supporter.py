@@ -1,11 +1,12 @@
 """The keepaway supporter (seed 001, 4.2.2, 4.4.2-4.4.4): get open, watch, expect passes.
 
 A supporter stands on right-triangle spots and rings around the ball checked for a lane
-clear of every taker as they will be in 1 s (``open_position``; 2 v 1 as 3 v 2), or where the
-seed's positioning says (right triangle, marking, hanging back, corners) while it knows of
-no taker; head alternating between ball and opponent, mouth shut. On an "expect" message it runs to
-where the pass should land and, once the ball is seen, traps it (ExpectBallFromTeammate,
-4.4.3: ``pass_distance`` ahead of the passer, 2 s).
+clear of every taker as they will be in 1 s (``open_position``, chosen every ``replan_every``
+frames; 2 v 1 as 3 v 2), or where the seed's positioning says (right triangle, marking,
+hanging back, corners) while it knows of no taker; head alternating between ball and
+opponent, mouth shut. On an "expect" message it runs to where the pass should land and,
+once the ball is seen, traps it (ExpectBallFromTeammate, 4.4.3: ``pass_distance`` ahead of
+the passer, 2 s).
 
 The tuned values are :data:`SUPPORTER` (:class:`SupporterParams`), read when used, so a hot
 reload of an edited value takes effect at once.
@@ -48,6 +49,9 @@ class SupporterParams:
     look_opponent_for: int = 12  # ... for this many frames
     glance_tilt: float = -0.25  # rad: the head's tilt while glancing at the opponent (0f65ae1)
     track_confidence: float = 0.3  # ball confidence over which the supporter looks at the ball (0f65ae1)
+    replan_every: int = 3  # frames between two choices of the open spot (walked to every frame): 100 ms,
+    # the benchmark's cycle; 1 -> 3 on seeds 1000-1039 x 300 s: 3v2 18.01 -> 17.85 s, 2v1 14.54 -> 14.32 s
+    # (inside the noise), a 3v2 game of ours ~25 % cheaper
     other_supporter: float = 0.5  # m: a teammate farther than this from the ball is another supporter,
     # not the holder (58487bc)
     trust_after: int = 3  # frames of ExpectBallFromTeammate before a ball seen counts (0f65ae1)
@@ -160,10 +164,11 @@ class Supporter(Skill):
             # 11.4 -> 11.9 s without it; judging lanes against the coming takers: 12.8 s). 2 v 1
             # too since issue 16 (40 seeds x 300 s: 13.10 -> 13.56 s, and 12.67 -> 13.68 s at 30 %
             # radio loss, against the seed's positioning).
-            mates = [(t.x, t.y) for t in known_teammates(percept)
-                     if math.hypot(t.x - ball[0], t.y - ball[1]) > p.other_supporter]  # the other supporters
-            self.spot = open_position(ball, takers, me, mates, self.keeper.region, self.spot, side,
-                                      facing=self.keeper.last_passer)
+            if self.spot is None or (self.counter - 1) % p.replan_every == 0:
+                mates = [(t.x, t.y) for t in known_teammates(percept)  # the other supporters
+                         if math.hypot(t.x - ball[0], t.y - ball[1]) > p.other_supporter]
+                self.spot = open_position(ball, takers, me, mates, self.keeper.region, self.spot, side,
+                                          facing=self.keeper.last_passer)
             self.position.target = self.spot
         self.subState = self.position
         self.runSubState()

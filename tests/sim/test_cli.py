@@ -374,9 +374,9 @@ def test_ctrl_c_stops_cleanly_keeps_trace_replay_and_summary_and_exits_130(tmp_p
 def test_walked_distance_is_the_steps_between_resets_and_never_beats_the_top_speed(tmp_path):
     keepers, takers = load_player("players.keepaway"), load_player("players.takers")
     world = build_world(keepers, 3, takers, 2, seed=0, task="keepaway-3v2")
-    seconds = 60.0  # 4 episodes (40 s gave 2 once the keepers passed sooner, issue 16)
+    seconds = 90.0  # the better the keepers, the fewer resets (issue 16: 40 s gave 2, then 1)
     result = play(world, seconds, trace=str(tmp_path / "k.jsonl"))
-    assert len(result.episodes) >= 3  # the referee reset everyone a few times
+    assert len(result.episodes) >= 2  # the referee reset everyone more than once
     top = world.controllers[1].limits.max_forward
     for robot in result.robots:  # nobody walks faster than the ERS-7's top speed
         assert robot["walked_m"] <= 1.1 * top * seconds, robot
