@@ -137,9 +137,9 @@ class Keeper(Skill):
         heard = heard_expect(payload)
         if heard is not None:
             to, x, y, heading = heard
-            self.last_passer = (float(x), float(y))  # the receiver will face back toward here
+            self.last_passer = (x, y)  # the receiver will face back toward here
             if to == self.number:
-                self.supporter.expect_pass(float(x), float(y), float(heading))
+                self.supporter.expect_pass(x, y, heading)
 
     def _detect_reset(self, percept: Percept) -> None:
         """A pose jump of ``reset_jump`` is the referee carrying this robot back: a new episode."""

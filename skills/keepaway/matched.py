@@ -127,5 +127,5 @@ class MatchedKeeper(Skill):
         for message in radio:
             heard = heard_expect(message.payload)
             if heard is not None and heard[0] == self.number:
-                self.expect.from_passer(float(heard[1]), float(heard[2]), float(heard[3]))
+                self.expect.from_passer(*heard[1:])
                 self.expecting = True

@@ -68,15 +68,15 @@ def expect_message(receiver: int, pose: Pose) -> dict[str, Any]:
     return {EXPECT: [receiver, round(pose.x, 2), round(pose.y, 2), round(pose.theta, 2)]}
 
 
-def heard_expect(payload: Any) -> Optional[tuple[Any, Any, Any, Any]]:
-    """(receiver, x, y, heading) of an ``expect_message`` payload, None for any other payload."""
+def heard_expect(payload: Any) -> Optional[tuple[Any, float, float, float]]:
+    """(receiver, x, y, heading) of an ``expect_message`` payload; None for any other or malformed one."""
     if not (isinstance(payload, dict) and EXPECT in payload):
         return None
     try:
         to, x, y, heading = payload[EXPECT]
+        return to, float(x), float(y), float(heading)
     except (TypeError, ValueError):
         return None
-    return to, x, y, heading
 
 
 class ExpectBallFromTeammate(Skill):
