@@ -158,8 +158,9 @@ def main(argv: list[str] | None = None) -> int:
     seeds, seconds = (2, 60.0) if args.quick else (args.seeds, args.seconds)
     tasks, losses, policies = tuple(args.tasks), tuple(args.losses), tuple(args.policies)
     cells = [(task, loss, name) for task in tasks for loss in losses for name in policies]
+    seeds_played = list(range(args.first_seed, args.first_seed + seeds))
     jobs = [(task, loss, name, seed, seconds, args.why)
-            for task, loss, name in cells for seed in range(args.first_seed, args.first_seed + seeds)]
+            for task, loss, name in cells for seed in seeds_played]
     console = Console(stderr=True)
     start = time.perf_counter()
     with Progress(console=console, transient=True) as bar:
@@ -175,7 +176,6 @@ def main(argv: list[str] | None = None) -> int:
             watches[(task, loss, name)].append(summary)
     results = {cell: mean_ci([e for seed in runs for e in seed]) for cell, runs in per_seed.items()}
     if args.save_episodes:
-        seeds_played = list(range(args.first_seed, args.first_seed + seeds))
         saved = {f"{task} {loss:g} {name}": runs for (task, loss, name), runs in per_seed.items()}
         with open(args.save_episodes, "w") as f:
             json.dump({"seeds": seeds_played, "seconds_per_seed": seconds, "cells": saved}, f)

@@ -112,7 +112,8 @@ class Field2D(World):
     def _infrared(self, robot: SimulatedRobot, eye: Eye, others: list[Eye], rng: Noise) -> float:
         return infrared_at(eye, others, self.bx, self.by, self.geometry, rng)
 
-    def _physics(self) -> None:
+    def _step_frame(self) -> None:
+        """One frame's ``substeps`` physics steps."""
         dt = FRAME_TIME / self.substeps
         space = self.space
         space.step(dt)  # pymunk's step: its checks of new bodies, and anything queued while locked
@@ -120,6 +121,9 @@ class Field2D(World):
         for _ in range(self.substeps - 1):
             _space_step(cp_space, dt)  # the same Chipmunk step without pymunk's bookkeeping: nothing
             # is added, removed or queued between the substeps of a frame
+
+    def _physics(self) -> None:
+        self._step_frame()
         ball = self.ball
         for robot in self.bodies:
             robot.after_physics(ball, FRAME_TIME)
@@ -130,10 +134,5 @@ class Field2D(World):
 
     def physics_only(self, frames: int) -> None:
         """Step just the physics, as a baseline (no sensing, no behaviour, no referee)."""
-        dt = FRAME_TIME / self.substeps
-        space = self.space
-        for _frame in range(frames):
-            space.step(dt)  # as ``_physics`` steps
-            cp_space = space._space
-            for _ in range(self.substeps - 1):
-                _space_step(cp_space, dt)
+        for _ in range(frames):
+            self._step_frame()

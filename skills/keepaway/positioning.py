@@ -180,7 +180,7 @@ def open_position(ball: Point, takers: list[Point], me: Point, mates: list[Point
         if abs(px) > h or abs(py) > h:
             return -inf
         walk = hypot(px - mx, py - my)
-        if lane_cap + best_guard - 0.0 - walk_cost * walk - 0.0 + bonus < floor:
+        if lane_cap + best_guard - walk_cost * walk + bonus < floor:
             return -inf  # cannot reach floor even if clear of everything but the walk
         dx, dy = px - bx, py - by
         guard = guard_cap
@@ -217,7 +217,7 @@ def open_position(ball: Point, takers: list[Point], me: Point, mates: list[Point
     floor = -inf if previous is None else score(previous[0], previous[1], prm.keep_bonus, -inf)
     best, best_score = None, -inf
     for (px, py), bonus in candidates:
-        value = score(px, py, bonus, floor if floor > best_score else best_score)
+        value = score(px, py, bonus, max(floor, best_score))
         if value > best_score:
             best, best_score = (px, py), value
     return best if best is not None else clamp_to_region(ball, region, prm.open_inset)
