@@ -4,7 +4,9 @@ Write behaviours as :class:`Action` subclasses with the seed's hooks (``beginAct
 ``decideNextAction``, ``finishAction``), compose them through slots (``subState``),
 parent-side hysteresis (``doHysteresis``) and ``outState`` pipelines (``a >> b``), and run
 them one frame at a time with :class:`Brain`; :func:`walk` finds every action a tree
-defines. Pure Python, no dependencies.
+defines. Reactive behaviours after NimbRo (:mod:`actionkit.reactive`: :class:`Behaviour`,
+:class:`Layer`, :class:`Stack`, :class:`ReactiveAction`) are activated, inhibit each other
+and blend the actuators they share, and run in the same Brain. Pure Python, no dependencies.
 """
 
 from .action import SUBSTATE, Action, Condition, Decision
@@ -16,13 +18,16 @@ from .errors import (
     ConditionError,
     EmptySlotError,
     HandoverCycleError,
+    InhibitionCycleError,
     NotAnActionError,
+    ReactiveError,
     SlotConflictError,
 )
 from .frame import Frame
 from .hysteresis import Band, Ladder
 from .outcome import DONE, Done, FinishReason, fail
 from .pipeline import Pipeline
+from .reactive import Behaviour, Layer, ReactiveAction, Stack
 from .trace import TraceEvent, TraceRecorder, active_path, read_jsonl, rich_tree
 from .tree import defined_actions, walk
 
@@ -37,6 +42,7 @@ __all__ = [
     "ActionError",
     "ActionInitError",
     "Band",
+    "Behaviour",
     "Brain",
     "BrainStateError",
     "Condition",
@@ -47,11 +53,16 @@ __all__ = [
     "FinishReason",
     "Frame",
     "HandoverCycleError",
+    "InhibitionCycleError",
     "Ladder",
+    "Layer",
     "NotAnActionError",
     "Observer",
     "Pipeline",
+    "ReactiveAction",
+    "ReactiveError",
     "SlotConflictError",
+    "Stack",
     "TraceEvent",
     "TraceRecorder",
     "__version__",

@@ -200,6 +200,11 @@ class Brain:
         self._observers.remove(observer)
         self._tracing = bool(self._observers)
 
+    @property
+    def tracing(self) -> bool:
+        """True while some observer listens: skip building events nobody reads."""
+        return self._tracing
+
     def active_path(self) -> str:
         """The active actions with their counters, e.g. ``Goalie[12]>DefendGoal[3]``."""
         return active_path(self)
@@ -470,7 +475,7 @@ class Brain:
             names.append(owner.name)
             owner = owner._runOwner
         names.reverse()
-        event = TraceEvent(
+        self.publish(TraceEvent(
             self.frameID,
             kind,
             tuple(names),
@@ -478,7 +483,12 @@ class Brain:
             action.counter,
             reason.value if reason is not None else None,
             detail,
-        )
+        ))
+
+    def publish(self, event: TraceEvent) -> None:
+        """Report ``event`` to every observer (the engine's events, and those of parts such
+        as :mod:`actionkit.reactive` that run inside an action); an observer that raises is
+        removed with a warning."""
         for observer in list(self._observers):
             try:
                 observer(event)

@@ -13,7 +13,9 @@ __all__ = [
     "ConditionError",
     "EmptySlotError",
     "HandoverCycleError",
+    "InhibitionCycleError",
     "NotAnActionError",
+    "ReactiveError",
     "SlotConflictError",
 ]
 
@@ -48,3 +50,12 @@ class ConditionError(ActionError, TypeError):
 
 class BrainStateError(ActionError, RuntimeError):
     """The Brain or an action was used at the wrong time (closed, re-entered, outside a frame)."""
+
+
+class ReactiveError(ActionError):
+    """A reactive behaviour, layer or stack (:mod:`actionkit.reactive`) was misused: a bad
+    activation or actuator value, a write outside ``execute()``, a malformed layer."""
+
+
+class InhibitionCycleError(ReactiveError):
+    """A layer's inhibitions form a cycle, so no order applies them; the message names it."""

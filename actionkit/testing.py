@@ -15,6 +15,10 @@ each (an empty list means it holds)::
         run_frames(tree, frames)
         assert check_all(tree.log) == []
 
+For :mod:`actionkit.reactive`, ``layer_specs()`` draws a layer of :class:`ScriptedBehaviour`
+(raw activations and writes scripted per step) with a random acyclic inhibition graph, and
+``build_layer(spec)`` builds it afresh, so a property can build the same layer twice.
+
 Needs ``hypothesis`` (the ``test`` extra).
 """
 
@@ -31,16 +35,23 @@ from .action import SUBSTATE, Action, Decision
 from .brain import Brain
 from .errors import ActionError
 from .outcome import DONE, fail
+from .reactive import Behaviour, Layer
 
 __all__ = [
+    "ACTUATOR_KINDS",
+    "BehaviourSpec",
     "HookLog",
     "HookRecord",
+    "LayerSpec",
     "NodeSpec",
     "ScriptedAction",
+    "ScriptedBehaviour",
     "ScriptedError",
     "ScriptedTree",
     "Step",
     "action_trees",
+    "behaviour_specs",
+    "build_layer",
     "build_tree",
     "check_all",
     "check_begin_finish_alternate",
@@ -51,6 +62,9 @@ __all__ = [
     "check_nothing_open",
     "check_one_run_per_slot",
     "check_runs_consecutive",
+    "layer_specs",
+    "raw_activations",
+    "reactive_layers",
     "run_frames",
     "steps",
     "tree_specs",
@@ -480,3 +494,104 @@ def check_all(log: Sequence[HookRecord]) -> list[str]:
         *check_children_finish_first(log),
         *check_nothing_open(log),
     ]
+
+
+# ----- reactive layers (actionkit.reactive) ---------------------------------------------------
+ACTUATOR_KINDS: dict[str, str] = {"speed": "number", "gait": "vector", "kick": "flag"}
+"""The actuators a drawn layer's behaviours write, and the kind of value each takes (R6, R7)."""
+
+
+class BehaviourSpec(NamedTuple):
+    """A scripted behaviour: raw activations and writes per step (both cycled)."""
+
+    name: str
+    activations: tuple[float, ...]
+    writes: tuple[tuple[tuple[str, Any], ...], ...]
+
+
+class LayerSpec(NamedTuple):
+    """A drawn layer: its behaviours, inhibitions as index pairs (inhibitor, inhibited), period."""
+
+    behaviours: tuple[BehaviourSpec, ...]
+    inhibits: tuple[tuple[int, int], ...]
+    period: int
+
+
+class ScriptedBehaviour(Behaviour):
+    """A behaviour whose raw activation and writes come from its spec, step by step.
+
+    ``calls`` records ``(step, "execute" | "inhibited", just_activated, just_inhibited)``.
+    """
+
+    def __init__(self, spec: BehaviourSpec) -> None:
+        super().__init__(spec.name)
+        self.spec = spec
+        self.step_no = 0
+        self.calls: list[tuple[int, str, bool, bool]] = []
+
+    def activation(self) -> float:
+        a = self.spec.activations[self.step_no % len(self.spec.activations)]
+        self.step_no += 1
+        return a
+
+    def execute(self) -> None:
+        self.calls.append((self.step_no, "execute", self.just_activated, self.just_inhibited))
+        for name, value in self.spec.writes[(self.step_no - 1) % len(self.spec.writes)]:
+            self.write(name, value)
+
+    def inhibited(self) -> None:
+        self.calls.append((self.step_no, "inhibited", self.just_activated, self.just_inhibited))
+
+
+_FINITE = st.floats(-10.0, 10.0, allow_nan=False, allow_infinity=False)
+_VALUES: dict[str, st.SearchStrategy[Any]] = {
+    "number": _FINITE,
+    "vector": st.tuples(_FINITE, _FINITE, _FINITE),
+    "flag": st.sampled_from([True, False, "left", "right", None]),
+}
+
+
+def raw_activations() -> st.SearchStrategy[float]:
+    """Raw activations as behaviours return them: mostly in [0, 1], with 0, 1 and values
+    outside the interval (which R1 clamps)."""
+    return st.one_of(st.floats(0.0, 1.0), st.sampled_from([0.0, 1.0, 0.0, 1.0]),
+                     st.floats(-2.0, 3.0, allow_nan=False))
+
+
+@st.composite
+def behaviour_specs(draw: st.DrawFn, name: str, steps: int = 4) -> BehaviourSpec:
+    """One scripted behaviour with ``steps`` steps of activations and writes."""
+    activations = tuple(draw(st.lists(raw_activations(), min_size=1, max_size=steps)))
+    writes = []
+    for _ in range(draw(st.integers(1, steps))):
+        names = draw(st.lists(st.sampled_from(sorted(ACTUATOR_KINDS)), unique=True, max_size=3))
+        writes.append(tuple((n, draw(_VALUES[ACTUATOR_KINDS[n]])) for n in names))
+    return BehaviourSpec(name, activations, tuple(writes))
+
+
+@st.composite
+def layer_specs(draw: st.DrawFn, max_behaviours: int = 7, max_period: int = 4) -> LayerSpec:
+    """A layer of 1-``max_behaviours`` scripted behaviours and a random acyclic inhibition graph
+    (edges go forward in a drawn permutation, so any DAG on the behaviours can come up)."""
+    n = draw(st.integers(1, max_behaviours))
+    behaviours = tuple(draw(behaviour_specs(f"b{i}")) for i in range(n))
+    rank = draw(st.permutations(range(n)))
+    pairs = [(i, j) for i in range(n) for j in range(n) if rank.index(i) < rank.index(j)]
+    inhibits = tuple(draw(st.lists(st.sampled_from(pairs), unique=True, max_size=2 * n))) if pairs else ()
+    return LayerSpec(behaviours, inhibits, draw(st.integers(1, max_period)))
+
+
+def build_layer(spec: LayerSpec, name: str = "layer", drop: Optional[int] = None) -> Layer:
+    """A fresh Layer of ScriptedBehaviours for ``spec``; ``drop`` leaves out that behaviour's
+    inhibitions (to compare a layer with and without an inhibitor, R3)."""
+    behaviours = [ScriptedBehaviour(b) for b in spec.behaviours]
+    inhibits: dict[Behaviour, list[Behaviour]] = {}
+    for i, j in spec.inhibits:
+        if i != drop:
+            inhibits.setdefault(behaviours[i], []).append(behaviours[j])
+    return Layer(behaviours, inhibits=inhibits, period=spec.period, name=name)
+
+
+def reactive_layers(max_behaviours: int = 7) -> st.SearchStrategy[Layer]:
+    """Fresh random layers (see :func:`layer_specs`)."""
+    return layer_specs(max_behaviours).map(build_layer)

@@ -28,8 +28,9 @@ def walk(*roots: Action) -> Iterator[Action]:
 
     From an action the walk goes to its slots' occupants (in slot order), then its
     ``outState``, then its attributes in definition order; lists, tuples, sets and dict
-    values are looked into, other objects are not. An action reached twice (or through a
-    cycle) is yielded the first time only.
+    values are looked into, and so is what an object's ``actionkit_children()`` returns
+    (a reactive behaviour's attributes, a ReactiveAction's behaviours); other objects are
+    not. An action reached twice (or through a cycle) is yielded the first time only.
 
     It is lazy (slots and containers are looked into when the walk reaches them): to
     change the tree while walking it, as a reload swapping classes does, take
@@ -46,8 +47,15 @@ def walk(*roots: Action) -> Iterator[Action]:
             children: list[Any] = list(obj.slots.values())
             children.append(obj.outState)
             children.extend(vars(obj).values())
+            more = getattr(obj, "actionkit_children", None)
+            if more is not None:
+                children.extend(more())
             stack.extend(reversed(children))
             yield obj
+        elif hasattr(obj, "actionkit_children"):  # a part that holds actions (a reactive behaviour)
+            if id(obj) not in seen:
+                seen.add(id(obj))
+                stack.extend(reversed(list(obj.actionkit_children())))
         elif isinstance(obj, (list, tuple, set)):
             stack.extend(reversed(list(obj)))
         elif isinstance(obj, dict):
