@@ -254,14 +254,16 @@ def _topological(behaviours: list[Behaviour], edges: dict[int, list[int]], layer
                 ready.append(j)
     if len(order) == n:
         return order
-    # Walk inhibitor edges among the unordered until one repeats: that is a cycle.
+    # Each behaviour left unordered has an unordered inhibitor: walk back along those until
+    # one repeats, and that loop, read forwards, is a cycle.
     left = set(range(n)) - set(order)
     node = min(left)
     path: list[int] = []
     while node not in path:
         path.append(node)
-        node = next(j for j in edges.get(node, ()) if j in left)
-    cycle = path[path.index(node):] + [node]
+        node = min(i for i, targets in edges.items() if i in left and node in targets)
+    cycle = list(reversed(path[path.index(node):]))
+    cycle.append(cycle[0])
     names = " -> ".join(behaviours[i].name for i in cycle)
     raise InhibitionCycleError(
         f"layer {layer!r}: the inhibitions form a cycle ({names}), so no order can apply them; "
@@ -342,9 +344,9 @@ class Layer:
         for i, targets in edges.items():
             for j in targets:
                 inhibitors[j].append(i)
-        # The order R2 applies inhibitions in: (index, its inhibitors' indices) per behaviour.
+        # The order R2 applies inhibitions in: (index, its inhibitors' indices) per inhibited one.
         self._plan: tuple[tuple[int, tuple[int, ...]], ...] = tuple(
-            (i, tuple(inhibitors[i])) for i in order)
+            (i, tuple(inhibitors[i])) for i in order if inhibitors[i])
         self._t = [0.0] * len(members)
         self.steps = 0
         self.output: dict[str, Any] = {}
@@ -387,14 +389,13 @@ class Layer:
                     a = 0.0
                 b.raw_activation = a
                 t[i] = a
-            total = 0.0
             for i, inhibitors in self._plan:
                 a = t[i]
-                if a and inhibitors:
+                if a:
                     for k in inhibitors:
                         a *= 1.0 - t[k]
                     t[i] = a
-                total += a
+            total = sum(t)  # in listed order, so dropping a factor of 1 changes no bit (R3)
             first = self.steps == 0
             self.steps += 1
             writers: dict[str, Any] = {}
