@@ -575,7 +575,8 @@ def test_r12_activations_and_stretches_appear_in_the_trace():
         (5, "finish", "Base", None, "closed"),
     ]
     runs = [(r.name, r.start, r.length, r.reason) for r in runs_from_events(rec.events) if r.slot == "legs"]
-    assert sorted(runs) == [("Base", 1, 3, "inhibited"), ("Base", 5, 1, "closed"), ("Ramp", 2, 3, "inhibited")]
+    assert sorted(runs) == [("Base", 1, 3, "inhibited"), ("Base", 5, 1, "closed"),
+                            ("Ramp", 2, 3, "inhibited")]
     assert all(e.path[:-1] == ("Reactive",) for e in rec.events if e.slot == "legs")
 
 
