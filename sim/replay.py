@@ -4,7 +4,9 @@ The page (``replay.html`` beside this module) needs no network: its script and t
 data are inlined. It draws the field, each robot with heading, head direction and camera
 cone, the ball (ringed while held) and radio messages flying between teammates; under
 the field an action timeline shows, per robot and per slot, every run of every action as
-a bar (hover: name, frames, counter, finish reason; click: jump there). The data is
+a bar (hover: name, frames, counter, finish reason; click: jump there); a reactive
+behaviour's bar (actionkit.reactive) is shaded by its activation, darker the more active,
+so two behaviours blending show as two half-tone bars. The data is
 packed for size: positions in mm and angles in mrad as integers, active paths only when
 they change, runs as index tuples.
 """
@@ -50,7 +52,8 @@ def page_data(trace: Trace, title: str = "") -> dict[str, Any]:
     n = len(frames)
     names: list[str] = []
     name_ids: dict[str, int] = {}
-    reasons = ["", "handover", "done", "preempted", "not_executed", "parent_ended", "error", "closed"]
+    reasons = ["", "handover", "done", "preempted", "not_executed", "parent_ended", "error", "closed",
+               "inhibited"]
 
     def name_id(name: str) -> int:
         if name not in name_ids:
@@ -85,7 +88,12 @@ def page_data(trace: Trace, title: str = "") -> dict[str, Any]:
     rows: list[list[str]] = []
     runs: list[list[Any]] = []
     for r in robots:
-        robot_runs = runs_from_events(robot_events(trace, r["number"]), frames[-1]["f"] if frames else 0)
+        engine_events = robot_events(trace, r["number"])
+        robot_runs = runs_from_events(engine_events, frames[-1]["f"] if frames else 0)
+        levels: dict[tuple[tuple[str, ...], str], list[tuple[int, float]]] = {}
+        for e in engine_events:
+            if e.kind == "activation" and e.detail is not None:
+                levels.setdefault((e.path, e.slot), []).append((e.frame, float(e.detail)))
         labels: list[str] = []
         packed = []
         for run in sorted(robot_runs, key=lambda run: (len(run.path), run.start)):
@@ -93,8 +101,13 @@ def page_data(trace: Trace, title: str = "") -> dict[str, Any]:
             if label not in labels:
                 labels.append(label)
             reason = reasons.index(run.reason) if run.reason in reasons else 0
-            packed.append([labels.index(label), run.start - first_frame, run.length,
-                           name_id(run.name), reason, run.detail or ""])
+            entry = [labels.index(label), run.start - first_frame, run.length,
+                     name_id(run.name), reason, run.detail or ""]
+            shades = [[f - run.start, level] for f, level in levels.get((run.path, run.slot), ())
+                      if run.start <= f <= run.end]
+            if shades:  # a reactive behaviour's stretch: its activation over the bar
+                entry.append(shades)
+            packed.append(entry)
         rows.append(labels)
         runs.append(packed)
     return {

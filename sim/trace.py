@@ -16,7 +16,9 @@ then one line per frame::
 follows ``robot_fields``: x, y, theta, head pan, tilt, mouth, special action (or null),
 the command's fields (a dict) and the active action path (``Chaser[12]>ChaseBall[3]``).
 ``runs`` lists the Brains' begin ("b") and finish ("f") events of the frame, with the
-finish reason and, for errors, the error; ``radio`` the messages sent. The header's
+finish reason and, for errors, the error, and the activation ("a") events of reactive
+behaviours (actionkit.reactive, rule R12: the detail is the final activation, two
+decimals); ``radio`` the messages sent. The header's
 robot entries also name every action the robot's root defines (``actions``). Positions
 in m rounded to 1 mm, angles in rad to 1 mrad. A 60 s, 3-robot run is about 1 MB.
 """
@@ -92,6 +94,8 @@ class TraceWriter:
                 runs.append([number, "b", ">".join(e.path), e.slot, 0, None, None])
             elif e.kind == "finish":
                 runs.append([number, "f", ">".join(e.path), e.slot, e.counter, e.reason, e.detail])
+            elif e.kind == "activation":
+                runs.append([number, "a", ">".join(e.path), e.slot, e.counter, None, e.detail])
 
         return record
 
@@ -150,16 +154,19 @@ class Trace:
         return dict(zip(self.header["robot_fields"], entry, strict=True))
 
 
+_KINDS = {"b": "begin", "f": "finish", "a": "activation"}
+
+
 def robot_events(trace: Trace, number: int) -> list[TraceEvent]:
-    """Robot ``number``'s begin and finish events, as actionkit TraceEvents."""
+    """Robot ``number``'s begin, finish and activation events, as actionkit TraceEvents."""
     events = []
     batches = [(frame["f"], frame.get("runs", ())) for frame in trace.frames]
     batches.append((trace.frames[-1]["f"] if trace.frames else 0, trace.closing))
     for f, runs in batches:
         for n, kind, path, slot, counter, reason, detail in runs:
             if n == number:
-                events.append(TraceEvent(f, "begin" if kind == "b" else "finish",
-                                         tuple(path.split(">")), slot, counter, reason, detail))
+                events.append(TraceEvent(f, _KINDS[kind], tuple(path.split(">")), slot, counter,
+                                         reason, detail))
     return events
 
 

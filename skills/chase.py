@@ -19,10 +19,12 @@ from .contract import FRAME_RATE, Command, Percept
 from .skill import Skill
 
 __all__ = [
+    "SLOWDOWN_DISTANCE",
     "STOP_DISTANCE",
     "TURN_ADJUSTMENT",
     "ChaseBall",
     "FindBall",
+    "LookAtBall",
     "look_at_ball",
 ]
 
@@ -50,6 +52,13 @@ def look_at_ball(command: Command, percept: Percept) -> None:
     y = ball.y
     tilt = -math.atan2(limits.camera_height - BALL_RADIUS, math.hypot(ahead, y))
     command.head(math.atan2(y, ahead), tilt)
+
+
+class LookAtBall(Skill):
+    """Keep the head on the world model's ball (the legs are left to others)."""
+
+    def decideNextAction(self) -> None:
+        look_at_ball(self.frame.command, self.frame.percept)
 
 
 class ChaseBall(Skill):
