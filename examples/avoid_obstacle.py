@@ -11,7 +11,7 @@ line (seeded offsets of a few centimetres). Three walkers try, on the same seeds
 A trial is *clean* when the robot reaches the ball (body centre within ``REACHED`` of it)
 without touching the other robot (the two pymunk bodies in contact on any frame).
 
-Run: python examples/avoid_obstacle.py [--trials N] [--seconds S] [--trace FILE]
+Run: python examples/avoid_obstacle.py [--trials N] [--seconds S] [--trace FILE] [--sim mujoco]
 """
 
 from __future__ import annotations
@@ -19,13 +19,13 @@ from __future__ import annotations
 import argparse
 import math
 import random
-from typing import NamedTuple, Optional
+from typing import Any, NamedTuple, Optional
 
 from rich.console import Console
 from rich.table import Table
 
 from players.reactive_walker import ReactiveWalker
-from sim.field2d import Field2D
+from sim.registry import simulator as get_simulator
 from sim.trace import TraceWriter
 from skills.contract import ERS7
 from skills.robot import Robot, RobotInfo
@@ -33,6 +33,8 @@ from skills.robot import Robot, RobotInfo
 REACHED = 0.35  # m from the ball to the body centre: in front of it (skills.chase stops at 0.24)
 SECONDS = 20.0  # s a trial may take (the head may need a few seconds to find the ball first)
 MODES = {"walk": (True, False), "avoid": (False, True), "blend": (True, True)}
+TOUCH_DISTANCE = 0.26  # m between body centres: ERS-7 bodies (0.30 x 0.18 m) touching, where a
+# simulator has no shape query (MuJoCo); field2d asks pymunk
 
 
 class Outcome(NamedTuple):
@@ -59,14 +61,24 @@ def scene(seed: int) -> tuple[tuple[float, float, float], tuple[float, float, fl
     return walker, standing, ball
 
 
-def trial(seed: int, mode: str = "blend", seconds: float = SECONDS, trace: Optional[str] = None) -> Outcome:
-    """Play one seeded trial of ``mode`` (walk, avoid or blend) on field2d."""
+def _touching(me: Any, other: Any) -> bool:
+    """The two robots' bodies in contact: field2d's pymunk shapes, else (MuJoCo) centres
+    closer than ``TOUCH_DISTANCE``."""
+    if hasattr(me, "shape"):
+        return any(q.shape is other.shape for q in me.space.shape_query(me.shape))
+    return math.hypot(me.x - other.x, me.y - other.y) < TOUCH_DISTANCE
+
+
+def trial(seed: int, mode: str = "blend", seconds: float = SECONDS, trace: Optional[str] = None,
+          sim: str = "field2d") -> Outcome:
+    """Play one seeded trial of ``mode`` (walk, avoid or blend) on simulator ``sim``."""
     walk, avoid = MODES[mode]
     walker, standing, ball = scene(seed)
-    world = Field2D(seed=seed)
-    info = RobotInfo(1, 0, 0, 1, world.spec.length, world.spec.width, world.spec.goal_width, None, ERS7)
+    world = get_simulator(sim).world(seed=seed)
+    limits = world.profile(ERS7)
+    info = RobotInfo(1, 0, 0, 1, world.spec.length, world.spec.width, world.spec.goal_width, None, limits)
     root = ReactiveWalker(info, walk=walk, avoid=avoid)
-    world.add_robot(1, 0, walker, Robot(root, 1, name="walker1"))
+    world.add_robot(1, 0, walker, Robot(root, 1, limits=limits, name="walker1"), limits)
     other = world.add_robot(2, 1, standing)
     world.place_ball(*ball)
     me = world.robot(1)
@@ -79,7 +91,7 @@ def trial(seed: int, mode: str = "blend", seconds: float = SECONDS, trace: Optio
             world.step()
             if writer is not None:
                 writer(world)
-            touched = touched or any(q.shape is other.shape for q in me.space.shape_query(me.shape))
+            touched = touched or _touching(me, other)
             sidestepped = sidestepped or (sidestep is not None and sidestep.final_activation > 0.0)
             bx, by, _, _ = world.ball_state
             if math.hypot(me.x - bx, me.y - by) < REACHED:
@@ -95,15 +107,17 @@ def main(argv: Optional[list[str]] = None) -> int:
     parser.add_argument("--trials", type=int, default=20)
     parser.add_argument("--seconds", type=float, default=SECONDS)
     parser.add_argument("--trace", help="also write the first blend trial's trace here (for the replay)")
+    parser.add_argument("--sim", default="field2d", help="a registered simulator (field2d, mujoco)")
     args = parser.parse_args(argv)
     if args.trials < 1:
         parser.error(f"--trials {args.trials}: give at least 1")
-    table = Table(title=f"walking to the ball past a standing robot, {args.trials} seeded trials")
+    table = Table(title=f"walking to the ball past a standing robot on {args.sim}, "
+                        f"{args.trials} seeded trials")
     for column in ("walker", "touched", "reached", "clean", "sidestepped", "mean time to the ball"):
         table.add_column(column)
     for mode in MODES:
-        results = [trial(seed, mode, args.seconds, args.trace if mode == "blend" and seed == 0 else None)
-                   for seed in range(args.trials)]
+        results = [trial(seed, mode, args.seconds, args.trace if mode == "blend" and seed == 0 else None,
+                         args.sim) for seed in range(args.trials)]
         times = [r.seconds for r in results if r.seconds is not None]
         table.add_row(mode, str(sum(r.touched for r in results)), str(sum(r.reached for r in results)),
                       str(sum(r.clean for r in results)), str(sum(r.sidestepped for r in results)),

@@ -5,8 +5,8 @@ data are inlined. It draws the field, each robot with heading, head direction an
 cone, the ball (ringed while held) and radio messages flying between teammates; under
 the field an action timeline shows, per robot and per slot, every run of every action as
 a bar (hover: name, frames, counter, finish reason; click: jump there); a reactive
-behaviour's bar (actionkit.reactive) is shaded by its activation, darker the more active,
-so two behaviours blending show as two half-tone bars. The data is
+behaviour (actionkit.reactive) has a row of its own, its bars shaded by its activation,
+darker the more active, so two behaviours blending show as two half-tone bars. The data is
 packed for size: positions in mm and angles in mrad as integers, active paths only when
 they change, runs as index tuples.
 """
@@ -97,15 +97,17 @@ def page_data(trace: Trace, title: str = "") -> dict[str, Any]:
         labels: list[str] = []
         packed = []
         for run in sorted(robot_runs, key=lambda run: (len(run.path), run.start)):
-            label = _row_label(run)
+            shades = [[f - run.start, level] for f, level in levels.get((run.path, run.slot), ())
+                      if run.start <= f <= run.end]
+            # a reactive behaviour's stretches get a row of their own (several are active at
+            # once in a layer), shaded by its activation over the bar
+            label = f"{_row_label(run)}.{run.name}" if shades else _row_label(run)
             if label not in labels:
                 labels.append(label)
             reason = reasons.index(run.reason) if run.reason in reasons else 0
             entry = [labels.index(label), run.start - first_frame, run.length,
                      name_id(run.name), reason, run.detail or ""]
-            shades = [[f - run.start, level] for f, level in levels.get((run.path, run.slot), ())
-                      if run.start <= f <= run.end]
-            if shades:  # a reactive behaviour's stretch: its activation over the bar
+            if shades:
                 entry.append(shades)
             packed.append(entry)
         rows.append(labels)

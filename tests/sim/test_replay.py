@@ -120,3 +120,50 @@ def test_cli_replay_and_trace_report(replay, capsys):
     text = capsys.readouterr().out
     assert "robot 3 (goalie3)" in text and "never executed:" in text and "mean length" in text
     assert main(["replay", str(replay / "missing.jsonl")]) == 2
+
+
+# ----- reactive behaviours (actionkit.reactive): activations in the trace and on the page ------
+def _load_example(name):
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(f"{name}_example", ROOT / "examples" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+@pytest.fixture(scope="module", params=["field2d", "mujoco"])
+def reactive_replay(request, tmp_path_factory):
+    """The blend walker of examples/avoid_obstacle.py (reactive legs, action head) on each simulator."""
+    tmp = tmp_path_factory.mktemp(f"reactive-{request.param}")
+    example = _load_example("avoid_obstacle")
+    outcome = example.trial(0, "blend", trace=str(tmp / "walk.jsonl"), sim=request.param)
+    write_replay(tmp / "walk.jsonl", tmp / "replay.html")
+    return tmp, request.param, outcome
+
+
+def test_reactive_activations_are_in_the_trace_beside_the_action_runs(reactive_replay):
+    tmp, sim, outcome = reactive_replay
+    trace = read_trace(tmp / "walk.jsonl")
+    runs = [run for frame in trace.frames for run in frame.get("runs", ()) if run[0] == 1]
+    levels = {(run[2].rsplit(">", 1)[-1], run[6]) for run in runs if run[1] == "a"}
+    names = {name for name, _ in levels}
+    print(f"{sim}: {outcome}; {len(levels)} (behaviour, activation) pairs over {sorted(names)}")
+    assert outcome.reached
+    assert {"WalkToBall", "AvoidObstacle", "Gait"} <= names
+    assert len({level for name, level in levels if name == "AvoidObstacle"}) >= 5  # a graded activation
+    heads = {run[2] for run in runs if run[1] == "b" and "head" == run[3]}
+    assert "ReactiveWalker>LookAtBall" in heads  # the action-based head ran in the same Brain
+
+
+@needs_chromium
+def test_the_page_shades_reactive_bars_by_activation(reactive_replay):
+    tmp, sim, _ = reactive_replay
+    dom = _chromium(tmp, "--dump-dom", (tmp / "replay.html").as_uri())
+    status = dom[dom.index('<div id="status"'):].split(">", 1)[0]
+    attrs = {k: v.strip('"') for k, v in (part.split("=", 1) for part in status.split()[2:])}
+    print(f"{sim} page status:", attrs)
+    assert attrs["data-ready"] == "1" and attrs["data-resources"] == "0"
+    assert int(attrs["data-shaded-bars"]) >= 4  # Gait, WalkToBall, AvoidObstacle (and Sidestep) stretches
+    assert int(attrs["data-shade-levels"]) >= 10  # many activation levels drawn, not one solid bar
+    assert int(attrs["data-bars"]) > int(attrs["data-shaded-bars"])  # the head's action runs too
