@@ -53,3 +53,17 @@ def test_the_example_prints_its_table(example, capsys, tmp_path):
     out = capsys.readouterr().out
     assert "blend" in out and "sidestepped" in out
     assert (tmp_path / "blend.jsonl").stat().st_size > 10_000
+
+
+MUJOCO_TRIALS = 40  # about 0.3 s a trial
+
+
+def test_on_mujoco_the_blend_gets_around_and_walking_alone_runs_into_the_robot(example):
+    # The same scenes in full physics; touching there is body centres closer than 0.26 m (no
+    # shape query). Measured seeds 0-39: blend clean 38/40 (95 % interval 83.5-98.6 %), walk
+    # alone touched 34/40 (70.9-92.9 %); seeds 0-59: 55/60 and 51/60.
+    blend = [example.trial(seed, "blend", sim="mujoco") for seed in range(MUJOCO_TRIALS)]
+    walk = [example.trial(seed, "walk", sim="mujoco") for seed in range(MUJOCO_TRIALS)]
+    check_rate("MuJoCo blend: ball reached without touching", sum(r.clean for r in blend), MUJOCO_TRIALS,
+               0.70, f"{sum(r.sidestepped for r in blend)} sidestepped")
+    check_rate("MuJoCo walk alone: touched the robot", sum(r.touched for r in walk), MUJOCO_TRIALS, 0.60)
