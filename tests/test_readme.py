@@ -23,3 +23,15 @@ def test_tour_snippet_runs_and_switches_with_hysteresis(tmp_path):
     assert "Pipeline[1]>OpenMouth[1]" in out[2] and "'mouth': 'open'" in out[2]
     assert "Turn[1]" in out[4] and "'mouth': 'closed'" in out[4]
     assert out[5].startswith("6 0.50 Player[6]>Wait[1]")
+
+
+def test_reactive_snippet_blends_as_printed(tmp_path):
+    code = re.findall(r"```python\n(.*?)```", README, flags=re.S)[1]
+    assert "from actionkit import Behaviour, Layer" in code
+    script = tmp_path / "reactive.py"
+    script.write_text(code)
+    out = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
+                         check=True, timeout=60).stdout.splitlines()
+    assert out == ["0.0 1.0 0.0 0.3", "0.25 0.75 0.25 0.225", "0.75 0.25 0.75 0.075", "1.0 0.0 1.0 0.0"]
+    for line in out:
+        assert f"`{line}`" in README  # the README says what it prints
