@@ -14,7 +14,8 @@ lost, and typos showed only at run time. Here:
 - then the live actions (everything reachable from the roots, parents before children)
   move to the new code, in three passes:
 
-  1. **class swap**: each instance of a reloaded class gets the new class
+  1. **class swap**: each instance of a reloaded class (an Action, or a reactive
+     :class:`~actionkit.reactive.Behaviour` held by one) gets the new class
      of the same qualified name and keeps its whole ``__dict__`` (counter, lastFrameID,
      outState, slots and their occupants, its own fields). Methods are new from now on;
      values ``__init__`` computed (a :class:`~actionkit.hysteresis.Band`'s thresholds, a
@@ -71,7 +72,8 @@ from typing import Any, Optional
 
 from .action import Action
 from .errors import ActionError
-from .tree import walk
+from .reactive import Behaviour
+from .tree import parts, walk
 
 __all__ = ["CheckError", "ModuleWatcher", "RebuildError", "ReloadResult", "check_source",
            "rebuild"]
@@ -351,14 +353,14 @@ def _mtime(path: str) -> tuple[int, int]:
 def _swap_classes(roots: Iterable[Action], modules: set[str]) -> list[tuple[Action, type]]:
     """Pass 1: give each instance of a reloaded class its new class; return (instance, old class)."""
     moved: list[tuple[Action, type]] = []
-    for obj in list(walk(*roots)):
+    for obj in [*walk(*roots), *parts(*roots)]:
         old = type(obj)
         if old.__module__ not in modules:
             continue
         new: Any = sys.modules.get(old.__module__)
         for part in old.__qualname__.split("."):
             new = getattr(new, part, None)
-        if isinstance(new, type) and new is not old and issubclass(new, Action):
+        if isinstance(new, type) and new is not old and issubclass(new, (Action, Behaviour)):
             try:
                 obj.__class__ = new
             except TypeError:

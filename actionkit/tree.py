@@ -20,7 +20,7 @@ from typing import Any
 
 from .action import Action
 
-__all__ = ["defined_actions", "walk"]
+__all__ = ["defined_actions", "parts", "walk"]
 
 
 def walk(*roots: Action) -> Iterator[Action]:
@@ -36,6 +36,21 @@ def walk(*roots: Action) -> Iterator[Action]:
     change the tree while walking it, as a reload swapping classes does, take
     ``list(walk(...))`` first.
     """
+    for obj in _walk(roots):
+        if isinstance(obj, Action):
+            yield obj
+
+
+def parts(*roots: Action) -> Iterator[Any]:
+    """The objects other than Actions that :func:`walk` looks into through their
+    ``actionkit_children()`` (reactive behaviours), each once, in walk order: hot reload
+    moves them to new code as it moves the actions."""
+    for obj in _walk(roots):
+        if not isinstance(obj, Action):
+            yield obj
+
+
+def _walk(roots: tuple[Action, ...]) -> Iterator[Any]:
     seen: set[int] = set()
     stack: list[Any] = list(reversed(roots))
     while stack:
@@ -56,6 +71,7 @@ def walk(*roots: Action) -> Iterator[Action]:
             if id(obj) not in seen:
                 seen.add(id(obj))
                 stack.extend(reversed(list(obj.actionkit_children())))
+                yield obj
         elif isinstance(obj, (list, tuple, set)):
             stack.extend(reversed(list(obj)))
         elif isinstance(obj, dict):

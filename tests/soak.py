@@ -1,7 +1,7 @@
 """Soak the property tests: rounds of fresh Hypothesis randomness until the time is up.
 
 ``python -m tests.soak --minutes 30`` runs the engine's property tests
-(tests/actionkit/test_properties.py and test_hysteresis.py) again and again under the
+(tests/actionkit/test_properties.py, test_hysteresis.py and test_reactive.py) again and again under the
 ``soak`` profile (tests/conftest.py: 1000 examples a property, the engine's invariants
 10000), each round with a new random ``--hypothesis-seed`` that it prints first, and
 stops at the first failure with the command that reproduces it. Give other test paths to
@@ -18,7 +18,8 @@ import subprocess
 import sys
 import time
 
-ENGINE_TESTS = ["tests/actionkit/test_properties.py", "tests/actionkit/test_hysteresis.py"]
+ENGINE_TESTS = ["tests/actionkit/test_properties.py", "tests/actionkit/test_hysteresis.py",
+                "tests/actionkit/test_reactive.py"]
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -245,3 +245,39 @@ def test_a_raising_on_reload_hook_is_reported_and_the_other_actions_still_move(g
     assert result.ok and result.migrated == 3
     assert result.rebuild_errors == ["Goalie: on_reload raised KeyError: 'gone'"]
     assert "problems: Goalie: on_reload raised" in str(result)
+
+
+REACTIVE = '''
+from actionkit import Behaviour, Layer, ReactiveAction
+
+
+class Walk(Behaviour):
+    def execute(self):
+        self.steps = getattr(self, "steps", 0) + 1
+        self.write("speed", {speed})
+
+
+def make_root():
+    return ReactiveAction(Layer([Walk()], name="legs"), name="Legs")
+'''
+
+
+def test_a_reactive_behaviour_moves_to_new_code_keeping_its_state(tmp_path, monkeypatch):
+    monkeypatch.syspath_prepend(str(tmp_path))
+    monkeypatch.delitem(sys.modules, "reactive_mod", raising=False)
+    path = tmp_path / "reactive_mod.py"
+    path.write_text(REACTIVE.format(speed=0.1))
+    os.utime(path, ns=(10**9, 10**9))
+    import reactive_mod
+
+    root = reactive_mod.make_root()
+    brain = Brain(root)
+    assert [brain.step({})["speed"] for _ in range(3)] == [0.1, 0.1, 0.1]
+    watcher = ModuleWatcher(reactive_mod, [tmp_path])
+    path.write_text(REACTIVE.format(speed=0.2))
+    os.utime(path, ns=(2 * 10**9, 2 * 10**9))
+    result = watcher.reload(watcher.changed(), [root])
+    assert not result.rebuild_errors
+    walk = root.stack.layers[0].behaviours[0]
+    assert type(walk).__module__ == "reactive_mod" and walk.steps == 3  # same object, state kept
+    assert brain.step({})["speed"] == 0.2 and walk.steps == 4 and root.stack.frame == 4
