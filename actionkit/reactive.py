@@ -139,6 +139,7 @@ Sense = Callable[[Mapping[str, Any]], Mapping[str, Any]]
 """A layer's abstract sensors from the sensors of the layer below (R9a)."""
 
 _EMPTY: Mapping[str, Any] = {}
+_UNTRACED = (0.0, 0)
 _NUMBERS = (int, float)
 
 
@@ -161,8 +162,6 @@ class Behaviour:
         self.layer: Optional[Layer] = None
         self._writes: Optional[dict[str, Any]] = None  # a dict only during execute()
         self._action: Optional[Action] = None  # the action run() executed in this step (R11)
-        self._traced = 0.0  # R12: last traced final activation (rounded), its stretch's start
-        self._traced_since = 0
 
     # ----- hooks ------------------------------------------------------------------------
     def activation(self) -> float:
@@ -211,6 +210,40 @@ class Behaviour:
         layer = self.layer
         assert layer is not None
         return host.run_slot(f"{layer.name}.{self.name}", action)
+
+    @property
+    def current_action(self) -> Optional[Action]:
+        """The Action ``run()`` executed in this behaviour's latest step, or None (R11)."""
+        return self._action
+
+    # ----- the layer's protocol (a behaviour needs none of it) ------------------------------
+    def engine_step(self, level: float, first: bool) -> Optional[dict[str, Any]]:
+        """The layer's call in each step after the activations (R3-R5): keep the final
+        activation ``level``, then run ``execute()`` and return its writes, or run
+        ``inhibited()`` and return None. ``first``: the layer's first step."""
+        was = self.final_activation
+        self.final_activation = level
+        self._action = None
+        if level > 0.0:
+            self.just_activated = first or was == 0.0
+            self.just_inhibited = False
+            writes: dict[str, Any] = {}
+            self._writes = writes
+            try:
+                self.execute()
+            finally:
+                self._writes = None
+            return writes
+        self.just_inhibited = first or was > 0.0
+        self.just_activated = False
+        self.inhibited()
+        return None
+
+    def engine_reset(self) -> None:
+        """Back to before the layer's first step (``Layer.reset``)."""
+        self.raw_activation = self.final_activation = 0.0
+        self.just_activated = self.just_inhibited = False
+        self._action = None
 
     def actionkit_children(self) -> list[Any]:
         """What :func:`actionkit.walk` looks into: this behaviour's attributes but its layer."""
@@ -360,10 +393,7 @@ class Layer:
     def reset(self) -> None:
         """Back to before the first step: activations 0, no outputs, no actuator values."""
         for b in self.behaviours:
-            b.raw_activation = b.final_activation = 0.0
-            b.just_activated = b.just_inhibited = False
-            b._action = None
-            b._traced = 0.0
+            b.engine_reset()
         self.steps = 0
         self.output = {}
         self.actuators = {}
@@ -400,21 +430,11 @@ class Layer:
             self.steps += 1
             writers: dict[str, Any] = {}
             shared: Optional[dict[str, list[tuple[float, Any, Behaviour]]]] = None
+            hook = "step"
             for i, b in enumerate(behaviours):
-                b._action = None
                 level = t[i] / total if total > 0.0 else 0.0
-                was = b.final_activation
-                b.final_activation = level
-                if level > 0.0:
-                    b.just_activated = first or was == 0.0
-                    b.just_inhibited = False
-                    writes: dict[str, Any] = {}
-                    b._writes = writes
-                    hook = "execute"
-                    try:
-                        b.execute()
-                    finally:
-                        b._writes = None
+                writes = b.engine_step(level, first)
+                if writes:
                     for key, value in writes.items():
                         other = writers.get(key)
                         if other is None:
@@ -427,13 +447,9 @@ class Layer:
                                 shared[key] = [other, (level, value, b)]
                             else:
                                 entries.append((level, value, b))
-                else:
-                    b.just_inhibited = first or was > 0.0
-                    b.just_activated = False
-                    hook = "inhibited"
-                    b.inhibited()
-                hook = "activation"
         except BaseException as exc:
+            if hook == "step":
+                hook = "execute" if b.final_activation > 0.0 else "inhibited"
             exc.add_note(f"actionkit.reactive: raised in {self.name}.{b.name}.{hook}() at step "
                          f"{self.steps} of layer {self.name!r}")
             raise
@@ -644,6 +660,7 @@ class ReactiveAction(Action):
             raise ReactiveError(f"ReactiveAction {self.name!r}: sensors and actuate must be functions")
         stack.host = self
         self.stack = stack
+        self._traced: dict[Behaviour, tuple[float, int]] = {}  # R12: open stretches' level, start
         self.sensors_of = sensors
         self.actuate = actuate
 
@@ -653,6 +670,7 @@ class ReactiveAction(Action):
 
     def beginAction(self) -> None:
         self.stack.reset()
+        self._traced.clear()
 
     def decideNextAction(self) -> None:
         frame = self.frame
@@ -662,39 +680,41 @@ class ReactiveAction(Action):
         for layer in stack.layers:
             if (f - 1) % layer.period != 0:  # R11: keep the actions of active behaviours running
                 for b in layer.behaviours:
-                    action = b._action
+                    action = b.current_action
                     if action is not None and b.final_activation > 0.0:
                         self.run_slot(f"{layer.name}.{b.name}", action)
         self.actuate(frame, output)
         brain = self._brain
-        if brain is not None and brain._tracing:
+        if brain is not None and brain.tracing:
             self._trace(brain)
 
     def finishAction(self) -> None:
         brain = self._brain
-        if brain is None or not brain._tracing:
-            return
-        reason = self.finishReason.value if self.finishReason is not None else None
-        path = self._names()
-        for layer in self.stack.layers:
-            for b in layer.behaviours:
-                if b._traced > 0.0:
-                    brain.publish(TraceEvent(brain.frameID, "finish", (*path, b.name), layer.name,
-                                             self.lastFrameID - b._traced_since + 1, reason, None))
-                    b._traced = 0.0
+        traced = self._traced
+        if brain is not None and brain.tracing and traced:
+            reason = self.finishReason.value if self.finishReason is not None else None
+            path = self._names()
+            for layer in self.stack.layers:
+                for b in layer.behaviours:
+                    if b in traced:
+                        _, since = traced[b]
+                        brain.publish(TraceEvent(brain.frameID, "finish", (*path, b.name), layer.name,
+                                                 self.lastFrameID - since + 1, reason, None))
+        traced.clear()
 
     def _names(self) -> tuple[str, ...]:
         names = [self.name]
-        owner = self._runOwner
-        while isinstance(owner, Action):
+        owner = self.parent
+        while owner is not None:
             names.append(owner.name)
-            owner = owner._runOwner
+            owner = owner.parent
         return tuple(reversed(names))
 
     def _trace(self, brain: Any) -> None:
         """R12: begin, activation and finish events of the layers that stepped this frame."""
         stack = self.stack
         f = brain.frameID
+        traced = self._traced
         path: Optional[tuple[str, ...]] = None
         for layer in stack.layers:
             if not stack.due(layer):
@@ -703,19 +723,19 @@ class ReactiveAction(Action):
                 level = round(b.final_activation, 2)
                 if level == 0.0 and b.final_activation > 0.0:
                     level = 0.01  # active, however little, is not 0 on the timeline
-                old = b._traced
+                old, since = traced.get(b, _UNTRACED)
                 if level == old:
                     continue
                 if path is None:
                     path = self._names()
                 where = (*path, b.name)
                 if old == 0.0:
-                    b._traced_since = f
+                    since = f
                     brain.publish(TraceEvent(f, "begin", where, layer.name, 0, None, None))
                 if level == 0.0:
-                    brain.publish(TraceEvent(f, "finish", where, layer.name, f - b._traced_since,
-                                             INHIBITED, None))
+                    brain.publish(TraceEvent(f, "finish", where, layer.name, f - since, INHIBITED, None))
+                    del traced[b]
                 else:
-                    brain.publish(TraceEvent(f, "activation", where, layer.name, f - b._traced_since + 1,
+                    brain.publish(TraceEvent(f, "activation", where, layer.name, f - since + 1,
                                              None, f"{level:.2f}"))
-                b._traced = level
+                    traced[b] = (level, since)
