@@ -39,8 +39,8 @@ R3 *Sharing.* Final activations are the inhibited ones normalised over the layer
 R4 *Execution.* Then, in the layer's order, each behaviour with final activation > 0 runs
    ``execute()``; each with final activation 0 runs ``inhibited()`` instead (the successor
    framework's hook), on every such step. ``just_activated`` is True during the first
-   ``execute()`` after a step at 0 (or the layer's first step), ``just_inhibited`` during the
-   first ``inhibited()`` after an active step.
+   ``execute()`` after a step at 0, ``just_inhibited`` during the first ``inhibited()`` after
+   an active step; on the layer's first step the one that runs sees its flag True.
 
 R5 *Writes.* ``self.write(name, value)`` is allowed only inside ``execute()`` (else a
    ReactiveError); writing the same actuator twice in one ``execute()`` keeps the last value.
