@@ -33,25 +33,8 @@ def _clamp(a: float) -> float:
     return min(1.0, max(0.0, a))
 
 
-def expected_finals(spec: LayerSpec, step: int) -> list[float]:
-    """R2 and R3 as written, computed by recursion over the inhibitors (no topological order)."""
-    raw = [_clamp(b.activations[step % len(b.activations)]) for b in spec.behaviours]
-    inhibitors: dict[int, list[int]] = {}
-    for i, j in spec.inhibits:
-        inhibitors.setdefault(j, []).append(i)
-    memo: dict[int, float] = {}
-
-    def t(j: int) -> float:
-        if j not in memo:
-            memo[j] = raw[j] * math.prod(1.0 - t(i) for i in inhibitors.get(j, []))
-        return memo[j]
-
-    ts = [t(j) for j in range(len(raw))]
-    total = sum(ts)
-    return [x / total if total > 0 else 0.0 for x in ts]
-
-
-def _inhibited_t(spec: LayerSpec, step: int) -> list[float]:
+def inhibited_activations(spec: LayerSpec, step: int) -> list[float]:
+    """R2 as written, by recursion over each behaviour's inhibitors (no topological order)."""
     raw = [_clamp(b.activations[step % len(b.activations)]) for b in spec.behaviours]
     inhibitors: dict[int, list[int]] = {}
     for i, j in spec.inhibits:
@@ -64,6 +47,13 @@ def _inhibited_t(spec: LayerSpec, step: int) -> list[float]:
         return memo[j]
 
     return [t(j) for j in range(len(raw))]
+
+
+def expected_finals(spec: LayerSpec, step: int) -> list[float]:
+    """R3 on top: the inhibited activations' shares."""
+    ts = inhibited_activations(spec, step)
+    total = sum(ts)
+    return [x / total if total > 0 else 0.0 for x in ts]
 
 
 def run(layer: Layer, steps: int) -> list[tuple[list[float], dict]]:
@@ -172,7 +162,7 @@ def test_r3_final_activations_sum_to_one_or_are_all_zero(spec, steps):
 def test_r3_a_fully_active_inhibitor_silences_what_it_inhibits(spec, steps):
     layer = build_layer(spec)
     for step, (finals, _) in enumerate(run(layer, steps)):
-        t = _inhibited_t(spec, step)
+        t = inhibited_activations(spec, step)
         for i, j in spec.inhibits:
             if t[i] == 1.0:
                 assert finals[j] == 0.0

@@ -6,23 +6,18 @@ Rates over the same 100 seeded scenes for each walker (``python examples/avoid_o
 the 95 % interval measured on 2026-12-21, stated beside it.
 """
 
-import importlib.util
-from pathlib import Path
-
 import pytest
 
 from tests.rates import check_rate
 
-EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "avoid_obstacle.py"
+from . import load_example
+
 TRIALS = 100
 
 
 @pytest.fixture(scope="module")
 def example():
-    spec = importlib.util.spec_from_file_location("avoid_obstacle_example", EXAMPLE)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_example("avoid_obstacle")
 
 
 @pytest.fixture(scope="module")

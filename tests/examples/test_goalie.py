@@ -1,19 +1,13 @@
 """examples/goalie.py: hysteresis stops the chattering a single threshold shows."""
 
-import importlib.util
-from pathlib import Path
-
 import pytest
 
-EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "goalie.py"
+from . import load_example
 
 
 @pytest.fixture(scope="module")
 def goalie():
-    spec = importlib.util.spec_from_file_location("goalie_example", EXAMPLE)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_example("goalie")
 
 
 @pytest.mark.parametrize("seed", range(5))

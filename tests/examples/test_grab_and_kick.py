@@ -1,17 +1,12 @@
 """examples/grab_and_kick.py: a pipeline of skills on field2d that writes a trace."""
 
-import importlib.util
-from pathlib import Path
-
 from sim.trace import read_trace
 
-EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "grab_and_kick.py"
+from . import load_example
 
 
 def test_grab_and_kick_runs_the_pipeline_and_writes_a_trace(tmp_path, capsys):
-    spec = importlib.util.spec_from_file_location("grab_and_kick", EXAMPLE)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
+    module = load_example("grab_and_kick")
     trace, page = tmp_path / "gk.jsonl", tmp_path / "gk.html"
     assert module.main(["--trace", str(trace), "--replay", str(page)]) == 0
     out = capsys.readouterr().out

@@ -13,6 +13,7 @@ from sim.cli import main
 from sim.replay import page_data, write_replay
 from sim.runner import build_world, load_player, play
 from sim.trace import read_trace
+from tests.examples import load_example
 
 ROOT = Path(__file__).resolve().parents[2]
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
@@ -123,20 +124,11 @@ def test_cli_replay_and_trace_report(replay, capsys):
 
 
 # ----- reactive behaviours (actionkit.reactive): activations in the trace and on the page ------
-def _load_example(name):
-    import importlib.util
-
-    spec = importlib.util.spec_from_file_location(f"{name}_example", ROOT / "examples" / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 @pytest.fixture(scope="module", params=["field2d", "mujoco"])
 def reactive_replay(request, tmp_path_factory):
     """The blend walker of examples/avoid_obstacle.py (reactive legs, action head) on each simulator."""
     tmp = tmp_path_factory.mktemp(f"reactive-{request.param}")
-    example = _load_example("avoid_obstacle")
+    example = load_example("avoid_obstacle")
     outcome = example.trial(0, "blend", trace=str(tmp / "walk.jsonl"), sim=request.param)
     write_replay(tmp / "walk.jsonl", tmp / "replay.html")
     return tmp, request.param, outcome
