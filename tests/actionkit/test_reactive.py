@@ -441,6 +441,16 @@ def test_r9_bad_stacks_and_layers_are_errors_that_say_what_to_do():
     Layer([shared], name="one")
     with pytest.raises(ReactiveError, match="already belongs to layer 'one'"):
         Layer([shared], name="two")
+    class Forgot(Behaviour):
+        def __init__(self):
+            self.gain = 2.0
+
+    with pytest.raises(ReactiveError, match=r"Forgot.__init__ did not call super\(\).__init__\(\)"):
+        Layer([Forgot()])
+    with pytest.raises(ReactiveError, match="not a Behaviour instance"):
+        Layer([Behaviour, Behaviour()])  # type: ignore[list-item]
+    with pytest.raises(ReactiveError, match="not callable"):
+        Layer([Behaviour()], sense=3)  # type: ignore[arg-type]
     with pytest.raises(ReactiveError, match="sense returned"):
         Stack([Layer([Behaviour()], sense=lambda s: 3)]).step({})  # type: ignore[arg-type,return-value]
 
