@@ -511,6 +511,10 @@ def _blend(layer: str, key: str, entries: list[tuple[float, Any, Behaviour]]) ->
             if entry[0] > best[0]:
                 best = entry
         return best[1]
+    # Weights relative to the largest, so tiny activations (denormal, say) cannot underflow
+    # the products: the mean is the same, and its rounding stays that of numbers near 1.
+    top = max(entry[0] for entry in entries)
+    entries = [(w / top, value, b) for w, value, b in entries]
     weight = 0.0
     for w, _, _ in entries:
         weight += w

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import doctest
 import math
+from fractions import Fraction
 
 import pytest
 from hypothesis import given
@@ -268,6 +269,12 @@ def _writers(layer: Layer, name: str, step: int) -> list[tuple[float, object]]:
     return out
 
 
+def _exact_mean(pairs: list[tuple[float, float]]) -> float:
+    """The weighted mean in exact rational arithmetic (no underflow, no rounding until the end)."""
+    weight = sum(Fraction(w) for w, _ in pairs)
+    return float(sum(Fraction(w) * Fraction(v) for w, v in pairs) / weight)
+
+
 @given(layer_specs(), STEPS)
 def test_r6_a_blended_value_is_the_activation_weighted_mean_of_the_values_written(spec, steps):
     layer = build_layer(spec)
@@ -278,13 +285,31 @@ def test_r6_a_blended_value_is_the_activation_weighted_mean_of_the_values_writte
             if not writers:
                 assert name not in output
                 continue
-            weight = sum(w for w, _ in writers)
             if name == "speed":
-                assert output[name] == pytest.approx(sum(w * v for w, v in writers) / weight, abs=TOL)
+                assert output[name] == pytest.approx(_exact_mean(writers), abs=TOL)
             else:
                 for c in range(3):
-                    mean = sum(w * v[c] for w, v in writers) / weight
+                    mean = _exact_mean([(w, v[c]) for w, v in writers])
                     assert output[name][c] == pytest.approx(mean, abs=TOL)
+
+
+def test_r6_a_denormal_activation_does_not_distort_the_mean():
+    # found by the soak: a weight of 5e-324 made a product round to twice its value
+    class Put(Behaviour):
+        def __init__(self, name, a, value):
+            super().__init__(name)
+            self.a, self.value = a, value
+
+        def activation(self):
+            return self.a
+
+        def execute(self):
+            self.write("speed", self.value)
+
+    layer = Layer([Put("Big", 1.0, 0.0), Put("Tiny", 5e-324, 1.5), Put("Small", 5e-324, 0.5)])
+    assert layer.step({})["speed"] == pytest.approx(0.0, abs=1e-300)
+    layer = Layer([Put("Tiny", 5e-324, 1.5), Put("Small", 5e-324, 0.5)])
+    assert layer.step({}) == {"speed": 1.0}  # the two share equally: (1.5 + 0.5) / 2
 
 
 @given(layer_specs(), STEPS)
