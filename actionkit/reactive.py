@@ -50,9 +50,10 @@ R5 *Writes.* ``self.write(name, value)`` is allowed only inside ``execute()`` (e
 R6 *Blend.* A value is *blendable* if it is an int or float (not a bool) or a tuple or list of
    them. When every writer of an actuator in a step wrote a blendable value of the same shape,
    the actuator takes the activation-weighted mean ``Σ final_w v_w / Σ final_w`` over its
-   writers w (per component for vectors, given as a tuple), held within the smallest and
-   largest value written (which only guards rounding). A single writer's value passes
-   unchanged. The seed says "the weighted sum of desired values, where the activation factors
+   writers w (per component for vectors, given as a tuple), computed with the weights taken
+   relative to the largest (the same mean, and no underflow for tiny activations) and held
+   within the smallest and largest value written (which only guards rounding). A single
+   writer's value passes unchanged. The seed says "the weighted sum of desired values, where the activation factors
    are used as weights": with R3's shares summing to one that *is* this mean when every active
    behaviour writes the actuator; dividing by the writers' total keeps one behaviour's walk
    speed from being shrunk toward 0 by active behaviours that do not drive the legs.
