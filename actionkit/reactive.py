@@ -53,10 +53,11 @@ R6 *Blend.* A value is *blendable* if it is an int or float (not a bool) or a tu
    writers w (per component for vectors, given as a tuple), computed with the weights taken
    relative to the largest (the same mean, and no underflow for tiny activations) and held
    within the smallest and largest value written (which only guards rounding). A single
-   writer's value passes unchanged. The seed says "the weighted sum of desired values, where the activation factors
-   are used as weights": with R3's shares summing to one that *is* this mean when every active
-   behaviour writes the actuator; dividing by the writers' total keeps one behaviour's walk
-   speed from being shrunk toward 0 by active behaviours that do not drive the legs.
+   writer's value passes unchanged. The seed says "the weighted sum of desired values, where
+   the activation factors are used as weights": with R3's shares summing to one that *is* this
+   mean when every active behaviour writes the actuator; dividing by the writers' total keeps
+   one behaviour's walk speed from being shrunk toward 0 by active behaviours that do not
+   drive the legs.
 
 R7 *Non-blendable values* (a kick trigger, a bool, a name, None): the writer with the largest
    final activation wins, a tie going to the behaviour listed first. Blendable and
