@@ -10,6 +10,11 @@ time left before the 3 s hold limit, the most open pass that still fits
 (:meth:`SmartPassing._choose`). A started pass is given up only when its lane reads shut
 ``shut_frames`` running. The token goes to the receiver the moment the tap fires.
 
+With one teammate (2 v 1) a holder with no lane open dribbles instead (``Dribble``: a soft
+tap ahead, away from the taker, and the ball taken again with a fresh hold clock), and
+gives up a started pass whose lane shut however late: there the lone taker walks in along
+the only lane, and a pass forced through it is lost.
+
 The tuned values are :data:`PASS_CHOICE` (:class:`PassChoiceParams`), read when used, so a
 hot reload of an edited value takes effect at once.
 """
@@ -26,7 +31,7 @@ from ..contract import FRAME_RATE, HOLD_LIMIT, Percept
 from ..positioning import wrap_angle
 from ..skill import Skill
 from .common import held_ball_point, known_teammates, taker_points
-from .passing import PASSING, KeepAwayCarry, WalkingPass, away_heading, lane_margin, pass_score
+from .passing import PASSING, Dribble, KeepAwayCarry, WalkingPass, away_heading, lane_margin, pass_score
 
 if TYPE_CHECKING:
     from .keeper import Keeper
@@ -60,6 +65,12 @@ class PassChoiceParams:
     lane_panic: float = -0.05  # ... and a panicking holder
     carry_when: float = 1.0  # m: a taker this near makes the holder walk away as it turns
     min_pass: float = 1.0  # m: a tap (1.3 m/s) to a nearer teammate arrives too fast to trap
+    dribble_after: float = 1.0  # s held: with no lane open, dribble (tap the ball a short way ahead
+    # and take it again) instead of waiting for a lane, or forcing one at the hold limit ...
+    dribble_clear: float = 0.3  # m: ... unless a taker is nearer than this ...
+    dribble_teammates: int = 1  # ... with at most this many teammates: 2 v 1 (seeds 1000-1039 x 300 s:
+    # 14.32 -> 17.66 s, 1000-1079: 17.74 s; dribble_after 1.5 s 17.55 s, 2.2 s 14.8 s; dribble_clear
+    # 0.0 m 17.23 s); 3 v 2 with it too: 17.85 -> 17.06 s (seeds 1000-1039)
 
     @property
     def limit_slack(self) -> float:
@@ -122,6 +133,7 @@ class SmartPassing(Skill):
         self.open_lane = PASS_CHOICE.lane_open if open_lane is None else open_lane
         self.kick = WalkingPass("Pass")
         self.carry = KeepAwayCarry()
+        self.dribble = Dribble(keeper.region)
         self.given = False
         self.shut_for = 0  # frames the started pass's lane has been shut
         self.dropped: dict[int, int] = {}  # receiver -> frame its started pass was given up
@@ -152,6 +164,8 @@ class SmartPassing(Skill):
             return end
         now = percept.frame
         late = self.keeper.attacker.held / FRAME_RATE >= p.hold_safe - p.stick_late
+        if self._can_dribble():
+            late = False  # a shut lane is given up for a dribble, however late (seeds 1000-1079: +0.5 s)
         if self.committed:
             target = self.kick.target(percept)
             shut_now = target is None or lane_margin(held_ball_point(percept), target, takers) < p.lane_closed
@@ -170,13 +184,18 @@ class SmartPassing(Skill):
         me = (percept.pose.x, percept.pose.y)
         away = away_heading(me, takers, self.keeper.region)
         choice = self._choose(options)
+        best = max(options, key=lambda o: o.score, default=None)
+        if self._dribbling(takers, best):
+            self.dribble.heading = away
+            self.subState = self.dribble
+            end = self.runSubState()
+            return None if end is None or not end.ok else end
         if choice is not None:
             self.shut_for = 0
             self.kick.receiver = choice.receiver
             self._aim(threatened)
             self.subState = self.kick
         else:
-            best = max(options, key=lambda o: o.score, default=None)
             self.carry.heading = away
             if best is not None:  # walk away, but as near the receiver's bearing as away allows
                 target = next((t.x, t.y) for t in percept.teammates if t.number == best.receiver)
@@ -187,6 +206,24 @@ class SmartPassing(Skill):
         if self.fired:
             self._give_token()
         return None if end is None or not end.ok else end
+
+    def _can_dribble(self) -> bool:
+        """Does this holder dribble when no lane is open (at most ``dribble_teammates``)?"""
+        return len(self.keeper.keepers) - 1 <= PASS_CHOICE.dribble_teammates
+
+    def _dribbling(self, takers: list[tuple[float, float]], best: Optional[PassOption]) -> bool:
+        """Dribble instead of passing or carrying? With at most ``dribble_teammates``, no lane open,
+        ``dribble_after`` s held and no taker within ``dribble_clear``; and while a dribble's
+        tap is away."""
+        p = PASS_CHOICE
+        if self.subState is self.dribble and self.dribble.inRun and self.dribble.fired:
+            return True  # the tap is away: run it to its end
+        if not self._can_dribble() or self.keeper.attacker.held / FRAME_RATE < p.dribble_after:
+            return False
+        if best is not None and best.margin >= self.open_lane:
+            return False
+        pose = self.frame.percept.pose
+        return all(math.hypot(x - pose.x, y - pose.y) >= p.dribble_clear for x, y in takers)
 
     def _aim(self, threatened: bool) -> None:
         """Set the pass's walk (on, while a taker is near) and the time left before the hold limit."""

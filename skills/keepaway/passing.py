@@ -13,7 +13,10 @@ lane a second taker stood in. This module gives the attacker
   (4.3.1.8);
 - :class:`KeepAwayCarry`: the seed's KeepAway (4.3.2.5) with the ball held: turn the
   ball away from the takers and walk away, keeping off the region's edge, until a lane
-  opens.
+  opens;
+- :class:`Dribble`: KeepAwayCarry that taps the ball a short way ahead (a tap at the walk
+  step where it is weakest rolls ~0.4 m) and takes it again: a fresh grab, so a fresh 3 s
+  hold clock, for a holder with no lane open.
 
 The tuned values are :data:`PASSING` (:class:`PassingParams`), read when used, so a hot
 reload of an edited value takes effect at once.
@@ -37,6 +40,7 @@ from ..skill import Skill
 
 __all__ = [
     "PASSING",
+    "Dribble",
     "KeepAwayCarry",
     "PassingParams",
     "WalkingPass",
@@ -81,6 +85,12 @@ class PassingParams:
     edge_guard: float = 0.2  # ... must stay this far inside the region's edge
     away_step: float = math.radians(15)  # the carry's heading is turned in steps of this ...
     away_steps: int = 13  # ... up to this many (0-180 degrees either way) to keep inside (58487bc)
+    soft_steps: tuple[float, ...] = (0.25, 0.75)  # walk phases farthest from the tap's good steps (0, 40
+    # of 80, 4.3.1.8): a tap there is the weakest (~0.35 of 1.3 m/s) ...
+    soft_window: float = 0.06  # ... within this much phase either way
+    dribble_aim: float = 0.35  # rad: Dribble taps once this near its heading ...
+    dribble_reach: float = 0.3  # m: ... and the point this far ahead of the ball is ...
+    dribble_guard: float = 0.1  # ... this far inside the region's edge (a soft tap rolls ~0.3-0.5 m)
 
 
 PASSING = PassingParams()
@@ -241,3 +251,51 @@ class KeepAwayCarry(Skill):
         forward = PASSING.carry_speed * max(0.0, math.cos(err)) ** 2
         command.walk(forward, 0.0, turn_to(err, command.limits))
         return None
+
+
+def _soft_step(step_phase: float) -> bool:
+    """Is the walk at a step where a tap is weakest (``soft_steps`` +- ``soft_window``)?"""
+    p = PASSING
+    return any(min(abs(step_phase - g) % 1.0, 1.0 - abs(step_phase - g) % 1.0) <= p.soft_window
+               for g in p.soft_steps)
+
+
+class Dribble(KeepAwayCarry):
+    """KeepAwayCarry that taps the ball a short way ahead at a soft step, to take it again
+    with a fresh hold clock (the referee's limit counts per grab).
+
+    Set ``heading`` each frame. Taps once facing it within ``dribble_aim`` with the ball's
+    roll (``dribble_reach``) inside the region; the caller takes the ball again (TrapBall).
+    By the traces (2 v 1, 6 seeds x 300 s) the ball rolls ~0.4 m and is held again ~1.5 s
+    later in 9 dribbles of 10. ``fired`` once the tap is triggered; DONE when the ball is
+    away, fails when the tap missed it.
+    """
+
+    def __init__(self, region: float, name: str = "Dribble") -> None:
+        super().__init__(name)
+        self.region = region
+        self.fired_at = 0
+
+    @property
+    def fired(self) -> bool:
+        return self.fired_at > 0
+
+    def beginAction(self) -> None:
+        self.fired_at = 0
+
+    def decideNextAction(self) -> Decision:
+        if self.fired:
+            return after_kick(self, self.fired_at, "the dribble missed the ball")
+        percept = self.frame.percept
+        p = PASSING
+        pose = percept.pose
+        err = wrap_angle(self.heading - pose.theta)
+        reach = HELD_BALL_AHEAD + p.dribble_reach
+        ahead = pose.x + reach * math.cos(pose.theta), pose.y + reach * math.sin(pose.theta)
+        inside = max(abs(ahead[0]), abs(ahead[1])) <= self.region / 2 - p.dribble_guard
+        if abs(err) < p.dribble_aim and inside and _soft_step(percept.step_phase):
+            hold_ball(self.frame.command)
+            self.frame.command.special_action("tap")
+            self.fired_at = self.counter
+            return None
+        return super().decideNextAction()
