@@ -85,3 +85,50 @@ def test_top_speed_is_the_walk_limit_along_the_direction():
     assert top_speed(0.0, -1.0, limits) == limits.max_left
     s = top_speed(math.sqrt(0.5), math.sqrt(0.5), limits)  # diagonal: the sideways limit binds
     assert abs(s * math.sqrt(0.5) - limits.max_left) < 1e-12 and s * math.sqrt(0.5) <= limits.max_forward
+
+
+def _dribbles(seed, seconds=300.0):
+    """2 v 1: (dribbles, of them taken back by the dribbler before anyone else had it, taps)."""
+    keepers, takers = load_player("players.keepaway"), load_player("players.takers")
+    world = build_world(keepers, 0, takers, 0, seed=seed, task="keepaway-2v1")
+    roots = {n: c.brain.root for n, c in world.controllers.items() if world.robot(n).team == 0}
+    state = {"open": None, "left": False, "dribbles": 0, "back": 0, "mate": 0, "taps": 0}
+
+    def observe(w):
+        for r in w.robots:
+            if r.team == 0 and r.kicked is not None and r.kicked[0] == "tap":
+                state["taps"] += 1
+        for number, root in roots.items():
+            dribble = root.attacker.smart.dribble
+            if dribble.inRun and dribble.fired and dribble.counter == dribble.fired_at:
+                state["dribbles"] += 1  # this frame the dribble's tap was triggered
+                state["open"], state["left"] = number, False
+        if state["open"] is None:
+            return
+        holder = w.holder()
+        if holder is None:
+            state["left"] = True  # the tapped ball is loose
+        elif state["left"] or holder.number != state["open"]:
+            state["back"] += holder.number == state["open"]
+            state["mate"] += holder.team == 0 and holder.number != state["open"]
+            state["open"] = None
+        if any("episode end" in e for e in w.events):
+            state["open"] = None
+
+    world.observers.append(observe)
+    play(world, seconds)
+    return state["dribbles"], state["back"], state["mate"], state["taps"]
+
+
+def test_2v1_holders_dribble_and_take_the_ball_back_themselves():
+    # A holder with one teammate and no lane open taps the ball a short way ahead and traps
+    # it again: a new grab under the referee's 3 s per grab (skills.keepaway.pass_choice).
+    dribbles = back = mate = taps = 0
+    for seed in (0, 1):
+        d, b, m, t = _dribbles(seed)
+        dribbles, back, mate, taps = dribbles + d, back + b, mate + m, taps + t
+    # measured (2026-12-21): 33 dribbles beside 137 passes; 16/33 = 48.5 % held next by a keeper,
+    # all by the dribbler (95 % interval 32.5-64.8 %); the rest end the episode. Threshold 25 %.
+    assert dribbles >= 15 and taps > 2 * dribbles  # it passes more than it dribbles
+    check_rate("2v1, 2 seeds x 300 s: dribbled balls a keeper holds next", back + mate, dribbles, 0.25,
+               f"{back} by the dribbler, {mate} by its teammate; {taps - dribbles} passes beside")
