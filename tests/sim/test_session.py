@@ -2,6 +2,7 @@
 
 import io
 import json
+import os
 import re
 import socket
 import sys
@@ -60,7 +61,12 @@ def tag():
 
 
 def write(path, text):
-    path.write_text(textwrap.dedent(text))
+    """Replace the file at once: the session's watcher never sees it half written (a poll
+    between the truncation and the write reloaded the module twice, the second time
+    with nothing left to rebuild)."""
+    part = path.with_name(path.name + ".part")
+    part.write_text(textwrap.dedent(text))
+    os.replace(part, path)
 
 
 def player(version=1, extra="", limit=1, optin=""):
