@@ -126,12 +126,17 @@ class Action:
     @property
     def path(self) -> str:
         """``Root>Child>Leaf``: names from the root to this action while it runs."""
+        return ">".join(self.path_names)
+
+    @property
+    def path_names(self) -> tuple[str, ...]:
+        """The names of :attr:`path`, root first, as a trace event's ``path`` holds them."""
         names = [self.name]
         owner = self._runOwner
         while isinstance(owner, Action):
             names.append(owner.name)
             owner = owner._runOwner
-        return ">".join(reversed(names))
+        return tuple(reversed(names))
 
     def active_children(self) -> list[tuple[str, Action]]:
         """``(slot, child)`` for each slot whose occupant is in a run under this action."""

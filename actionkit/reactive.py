@@ -116,6 +116,7 @@ R12 *Trace.* While the Brain is traced, a behaviour whose final activation rises
 
 from __future__ import annotations
 
+import numbers
 from collections.abc import Callable, Iterable, Mapping, MutableMapping, Sequence
 from typing import Any, Optional, Union
 
@@ -142,7 +143,6 @@ Sense = Callable[[Mapping[str, Any]], Mapping[str, Any]]
 
 _EMPTY: Mapping[str, Any] = {}
 _UNTRACED = (0.0, 0)
-_NUMBERS = (int, float)
 
 
 class Behaviour:
@@ -209,9 +209,7 @@ class Behaviour:
                 "from execute() of a behaviour whose stack a ReactiveAction executes in a Brain"
             )
         self._action = action
-        layer = self.layer
-        assert layer is not None
-        return host.run_slot(f"{layer.name}.{self.name}", action)
+        return host.engine_run(self, action)
 
     @property
     def current_action(self) -> Optional[Action]:
@@ -373,8 +371,6 @@ class Layer:
         for b in members:
             b.layer = self
         self.behaviours: tuple[Behaviour, ...] = tuple(members)
-        self.inhibits: dict[Behaviour, tuple[Behaviour, ...]] = {
-            members[i]: tuple(members[j] for j in targets) for i, targets in edges.items() if targets}
         inhibitors: list[list[int]] = [[] for _ in members]
         for i, targets in edges.items():
             for j in targets:
@@ -470,15 +466,8 @@ class Layer:
 
 
 def _as_float(a: Any, b: Behaviour) -> float:
-    if isinstance(a, (int, float)):  # bool, int, numpy floats
+    if isinstance(a, numbers.Real):  # bool, int, numpy numbers
         return float(a)
-    try:
-        import numbers
-
-        if isinstance(a, numbers.Real):
-            return float(a)
-    except TypeError:  # pragma: no cover - float() of an odd Real
-        pass
     where = f"{b.layer.name}.{b.name}" if b.layer is not None else b.name
     raise ReactiveError(f"behaviour {where}: activation() returned {a!r} ({type(a).__name__}); "
                         "return a number in [0, 1]")
@@ -590,14 +579,23 @@ class Stack:
         """One base frame (R9): sensors up, due layers down; the bottom layer's output."""
         self.frame = f = self.frame + 1
         layers = self.layers
-        if len(layers) == 1 and not self._senses:
-            layer = layers[0]
+        views = self._views(sensors) if self._senses else None
+        above: Optional[dict[str, Any]] = None
+        for i in range(len(layers) - 1, -1, -1):
+            layer = layers[i]
             if (f - 1) % layer.period == 0:
-                layer.step(sensors)
-            return layer.output
-        views: list[Mapping[str, Any]] = []
+                view = sensors if views is None else views[i]
+                if above:
+                    view = {**view, **above}
+                layer.step(view)
+            above = layer.actuators
+        return layers[0].output
+
+    def _views(self, sensors: Mapping[str, Any]) -> list[Mapping[str, Any]]:
+        """Each layer's sensors, bottom up (R9a): what ``sense`` makes of the layer below's."""
+        views = []
         view = sensors
-        for layer in layers:
+        for layer in self.layers:
             sense = layer.sense
             if sense is not None:
                 view = sense(view)
@@ -605,16 +603,7 @@ class Stack:
                     raise ReactiveError(f"stack {self.name!r}: layer {layer.name!r}'s sense returned "
                                         f"{view!r}; return a mapping of sensor names to values")
             views.append(view)
-        above: Optional[dict[str, Any]] = None
-        for i in range(len(layers) - 1, -1, -1):
-            layer = layers[i]
-            if (f - 1) % layer.period == 0:
-                view = views[i]
-                if above:
-                    view = {**view, **above}
-                layer.step(view)
-            above = layer.actuators
-        return layers[0].output
+        return views
 
     def __repr__(self) -> str:
         return f"<Stack {self.name!r} frame={self.frame} {[layer.name for layer in self.layers]}>"
@@ -667,12 +656,26 @@ class ReactiveAction(Action):
         stack.host = self
         self.stack = stack
         self._traced: dict[Behaviour, tuple[float, int]] = {}  # R12: open stretches' level, start
+        self._acting: dict[Behaviour, tuple[str, Layer]] = {}  # R11: behaviours that ran an
+        # action, in the stack's order, with their slot and layer
         self.sensors_of = sensors
         self.actuate = actuate
 
     def actionkit_children(self) -> list[Any]:
         """What :func:`actionkit.walk` looks into besides attributes: the behaviours."""
         return [b for layer in self.stack.layers for b in layer.behaviours]
+
+    def engine_run(self, behaviour: Behaviour, action: Action) -> Optional[Done]:
+        """``Behaviour.run``'s call: execute ``action`` in the behaviour's slot (R11)."""
+        acting = self._acting.get(behaviour)
+        if acting is None:
+            layer = behaviour.layer
+            assert layer is not None
+            acting = (f"{layer.name}.{behaviour.name}", layer)
+            known = {**self._acting, behaviour: acting}
+            order = [b for layer in self.stack.layers for b in layer.behaviours]
+            self._acting = {b: known[b] for b in order if b in known}
+        return self.run_slot(acting[0], action)
 
     def beginAction(self) -> None:
         self.stack.reset()
@@ -682,13 +685,10 @@ class ReactiveAction(Action):
         frame = self.frame
         stack = self.stack
         output = stack.step(self.sensors_of(frame))
-        f = stack.frame
-        for layer in stack.layers:
-            if (f - 1) % layer.period != 0:  # R11: keep the actions of active behaviours running
-                for b in layer.behaviours:
-                    action = b.current_action
-                    if action is not None and b.final_activation > 0.0:
-                        self.run_slot(f"{layer.name}.{b.name}", action)
+        for b, (slot, layer) in self._acting.items():  # R11: keep active behaviours' actions running
+            action = b.current_action
+            if action is not None and b.final_activation > 0.0 and not stack.due(layer):
+                self.run_slot(slot, action)
         self.actuate(frame, output)
         brain = self._brain
         if brain is not None and brain.tracing:
@@ -699,7 +699,7 @@ class ReactiveAction(Action):
         traced = self._traced
         if brain is not None and brain.tracing and traced:
             reason = self.finishReason.value if self.finishReason is not None else None
-            path = self._names()
+            path = self.path_names
             for layer in self.stack.layers:
                 for b in layer.behaviours:
                     if b in traced:
@@ -707,14 +707,6 @@ class ReactiveAction(Action):
                         brain.publish(TraceEvent(brain.frameID, "finish", (*path, b.name), layer.name,
                                                  self.lastFrameID - since + 1, reason, None))
         traced.clear()
-
-    def _names(self) -> tuple[str, ...]:
-        names = [self.name]
-        owner = self.parent
-        while owner is not None:
-            names.append(owner.name)
-            owner = owner.parent
-        return tuple(reversed(names))
 
     def _trace(self, brain: Any) -> None:
         """R12: begin, activation and finish events of the layers that stepped this frame."""
@@ -733,7 +725,7 @@ class ReactiveAction(Action):
                 if level == old:
                     continue
                 if path is None:
-                    path = self._names()
+                    path = self.path_names
                 where = (*path, b.name)
                 if old == 0.0:
                     since = f

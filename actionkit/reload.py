@@ -73,7 +73,7 @@ from typing import Any, Optional
 from .action import Action
 from .errors import ActionError
 from .reactive import Behaviour
-from .tree import parts, walk
+from .tree import walk, walk_all
 
 __all__ = ["CheckError", "ModuleWatcher", "RebuildError", "ReloadResult", "check_source",
            "rebuild"]
@@ -353,7 +353,7 @@ def _mtime(path: str) -> tuple[int, int]:
 def _swap_classes(roots: Iterable[Action], modules: set[str]) -> list[tuple[Action, type]]:
     """Pass 1: give each instance of a reloaded class its new class; return (instance, old class)."""
     moved: list[tuple[Action, type]] = []
-    for obj in [*walk(*roots), *parts(*roots)]:
+    for obj in list(walk_all(*roots)):  # one walk: the actions and the behaviours they hold
         old = type(obj)
         if old.__module__ not in modules:
             continue

@@ -20,7 +20,7 @@ from typing import Any
 
 from .action import Action
 
-__all__ = ["defined_actions", "parts", "walk"]
+__all__ = ["defined_actions", "walk", "walk_all"]
 
 
 def walk(*roots: Action) -> Iterator[Action]:
@@ -41,13 +41,11 @@ def walk(*roots: Action) -> Iterator[Action]:
             yield obj
 
 
-def parts(*roots: Action) -> Iterator[Any]:
-    """The objects other than Actions that :func:`walk` looks into through their
-    ``actionkit_children()`` (reactive behaviours), each once, in walk order: hot reload
-    moves them to new code as it moves the actions."""
-    for obj in _walk(roots):
-        if not isinstance(obj, Action):
-            yield obj
+def walk_all(*roots: Action) -> Iterator[Any]:
+    """What :func:`walk` yields and, in walk order among them, the other objects it looks
+    into through their ``actionkit_children()`` (reactive behaviours), each once: hot reload
+    moves both to new code."""
+    return _walk(roots)
 
 
 def _walk(roots: tuple[Action, ...]) -> Iterator[Any]:

@@ -14,6 +14,7 @@ they change, runs as index tuples.
 from __future__ import annotations
 
 import json
+from bisect import bisect_left, bisect_right
 from importlib.resources import files
 from pathlib import Path
 from typing import Any, Union
@@ -96,9 +97,13 @@ def page_data(trace: Trace, title: str = "") -> dict[str, Any]:
                 levels.setdefault((e.path, e.slot), []).append((e.frame, float(e.detail)))
         labels: list[str] = []
         packed = []
+        at = {key: [f for f, _ in changes] for key, changes in levels.items()}  # frames, in order
         for run in sorted(robot_runs, key=lambda run: (len(run.path), run.start)):
-            shades = [[f - run.start, level] for f, level in levels.get((run.path, run.slot), ())
-                      if run.start <= f <= run.end]
+            key = (run.path, run.slot)
+            shades = []
+            if key in levels:  # the activation changes within the run
+                lo, hi = bisect_left(at[key], run.start), bisect_right(at[key], run.end)
+                shades = [[f - run.start, level] for f, level in levels[key][lo:hi]]
             # a reactive behaviour's stretches get a row of their own (several are active at
             # once in a layer), shaded by its activation over the bar
             label = f"{_row_label(run)}.{run.name}" if shades else _row_label(run)

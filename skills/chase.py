@@ -26,6 +26,7 @@ __all__ = [
     "FindBall",
     "LookAtBall",
     "look_at_ball",
+    "walk_to_ball",
 ]
 
 BALL_RADIUS = 0.042  # m
@@ -54,6 +55,21 @@ def look_at_ball(command: Command, percept: Percept) -> None:
     command.head(math.atan2(y, ahead), tilt)
 
 
+def walk_to_ball(heading: float, distance: float, max_forward: float) -> tuple[float, float, float]:
+    """The walk (forward, left, turn) toward a ball at ``heading``, ``distance``: turn to it
+    (``TURN_ADJUSTMENT``), slow down inside ``SLOWDOWN_DISTANCE``, stand inside ``STOP_DISTANCE``."""
+    turn = heading * TURN_ADJUSTMENT
+    if distance < STOP_DISTANCE:
+        return 0.0, 0.0, turn if abs(heading) > 0.2 else 0.0
+    # max(0.15, min(1.0, scale)) and max(0.0, cos) as comparisons: the same values (NaN
+    # included: min(1.0, nan) is 1.0), without three builtin calls per frame.
+    scale = (distance - STOP_DISTANCE) / _SLOWDOWN_SPAN
+    scale = 1.0 if not scale < 1.0 else scale if scale > 0.15 else 0.15
+    ahead = math.cos(heading)
+    ahead = ahead if ahead > 0.0 else 0.0
+    return max_forward * scale * ahead ** 2, 0.0, turn
+
+
 class LookAtBall(Skill):
     """Keep the head on the world model's ball (the legs are left to others)."""
 
@@ -69,18 +85,7 @@ class ChaseBall(Skill):
         percept, command = frame.percept, frame.command
         look_at_ball(command, percept)
         ball = percept.ball
-        heading, distance = ball.heading, ball.distance
-        turn = heading * TURN_ADJUSTMENT
-        if distance < STOP_DISTANCE:
-            command.walk(0.0, 0.0, turn if abs(heading) > 0.2 else 0.0)
-            return None
-        # max(0.15, min(1.0, scale)) and max(0.0, cos) as comparisons: the same values (NaN
-        # included: min(1.0, nan) is 1.0), without three builtin calls per frame.
-        scale = (distance - STOP_DISTANCE) / _SLOWDOWN_SPAN
-        scale = 1.0 if not scale < 1.0 else scale if scale > 0.15 else 0.15
-        ahead = math.cos(heading)
-        ahead = ahead if ahead > 0.0 else 0.0
-        command.walk(command.limits.max_forward * scale * ahead ** 2, 0.0, turn)
+        command.walk(*walk_to_ball(ball.heading, ball.distance, command.limits.max_forward))
         return None
 
 

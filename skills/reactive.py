@@ -21,7 +21,7 @@ from typing import Any
 
 from actionkit import Behaviour, Frame, Layer, Stack
 
-from .chase import SLOWDOWN_DISTANCE, STOP_DISTANCE, TURN_ADJUSTMENT
+from .chase import TURN_ADJUSTMENT, walk_to_ball
 from .contract import FRAME_RATE, Command, Percept, RobotLimits
 
 __all__ = [
@@ -109,7 +109,7 @@ class Stand(Behaviour):
 
 class WalkToBall(Behaviour):
     """VII.2, walking towards the ball: active with the ball's confidence; turn to the ball and
-    walk up to it, slowing down near it (the same law as skills.chase.ChaseBall)."""
+    walk up to it, slowing down near it (skills.chase.walk_to_ball, as ChaseBall does)."""
 
     def __init__(self, limits: RobotLimits) -> None:
         super().__init__()
@@ -120,14 +120,7 @@ class WalkToBall(Behaviour):
 
     def execute(self) -> None:
         s = self.sensors
-        heading, distance = s["ball_heading"], s["ball_distance"]
-        turn = heading * TURN_ADJUSTMENT
-        if distance < STOP_DISTANCE:
-            self.write("gait_target", (0.0, 0.0, turn if abs(heading) > 0.2 else 0.0))
-            return
-        scale = max(0.15, min(1.0, (distance - STOP_DISTANCE) / (SLOWDOWN_DISTANCE - STOP_DISTANCE)))
-        ahead = max(0.0, math.cos(heading))
-        self.write("gait_target", (self.max_forward * scale * ahead * ahead, 0.0, turn))
+        self.write("gait_target", walk_to_ball(s["ball_heading"], s["ball_distance"], self.max_forward))
 
 
 def _ball_first(s: Mapping[str, Any]) -> bool:

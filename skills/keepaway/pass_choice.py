@@ -163,9 +163,9 @@ class SmartPassing(Skill):
             self._give_token()
             return end
         now = percept.frame
-        late = self.keeper.attacker.held / FRAME_RATE >= p.hold_safe - p.stick_late
-        if self._can_dribble():
-            late = False  # a shut lane is given up for a dribble, however late (seeds 1000-1079: +0.5 s)
+        dribbles = self._can_dribble()
+        # a dribbler gives up a shut lane however late (seeds 1000-1079: +0.5 s)
+        late = not dribbles and self.keeper.attacker.held / FRAME_RATE >= p.hold_safe - p.stick_late
         if self.committed:
             target = self.kick.target(percept)
             shut_now = target is None or lane_margin(held_ball_point(percept), target, takers) < p.lane_closed
@@ -184,8 +184,8 @@ class SmartPassing(Skill):
         me = (percept.pose.x, percept.pose.y)
         away = away_heading(me, takers, self.keeper.region)
         choice = self._choose(options)
-        best = max(options, key=lambda o: o.score, default=None)
-        if self._dribbling(takers, best):
+        best = max(options, key=lambda o: o.score, default=None) if dribbles or choice is None else None
+        if dribbles and self._dribbling(takers, best):
             self.dribble.heading = away
             self.subState = self.dribble
             end = self.runSubState()
@@ -212,13 +212,13 @@ class SmartPassing(Skill):
         return len(self.keeper.keepers) - 1 <= PASS_CHOICE.dribble_teammates
 
     def _dribbling(self, takers: list[tuple[float, float]], best: Optional[PassOption]) -> bool:
-        """Dribble instead of passing or carrying? With at most ``dribble_teammates``, no lane open,
-        ``dribble_after`` s held and no taker within ``dribble_clear``; and while a dribble's
-        tap is away."""
+        """Dribble instead of passing or carrying (a holder that can, ``_can_dribble``)? With no
+        lane open, ``dribble_after`` s held and no taker within ``dribble_clear``; and while a
+        dribble's tap is away."""
         p = PASS_CHOICE
         if self.subState is self.dribble and self.dribble.inRun and self.dribble.fired:
             return True  # the tap is away: run it to its end
-        if not self._can_dribble() or self.keeper.attacker.held / FRAME_RATE < p.dribble_after:
+        if self.keeper.attacker.held / FRAME_RATE < p.dribble_after:
             return False
         if best is not None and best.margin >= self.open_lane:
             return False
