@@ -132,17 +132,24 @@ def _ball_first(s: Mapping[str, Any]) -> bool:
 class AvoidObstacle(Behaviour):
     """VII.6, avoiding obstacles: active when a robot is close in front; pushes the gait target
     away from it, a constant part plus a part growing as it comes closer, the latter weakened
-    when the ball lies between the obstacle and the robot."""
+    when the ball lies between the obstacle and the robot. ``reach`` and ``full``: the
+    distances (m, centre to centre) at which it starts and is fully active."""
+
+    def __init__(self, reach: float = AVOID_RANGE, full: float = AVOID_FULL) -> None:
+        super().__init__()
+        if not reach > full > 0:
+            raise ValueError(f"AvoidObstacle: reach={reach} m, full={full} m; give reach > full > 0")
+        self.reach, self.full = reach, full
 
     def activation(self) -> float:
         s = self.sensors
-        near = _ramp(s["obstacle_distance"], AVOID_RANGE, AVOID_FULL)
+        near = _ramp(s["obstacle_distance"], self.reach, self.full)
         return near * _ramp(abs(s["obstacle_heading"]), AVOID_BESIDE, AVOID_FRONT)
 
     def execute(self) -> None:
         s = self.sensors
         d, h = s["obstacle_distance"], s["obstacle_heading"]
-        variable = AVOID_GAIN * max(0.0, AVOID_RANGE - d)
+        variable = AVOID_GAIN * max(0.0, self.reach - d)
         if _ball_first(s):
             variable *= BALL_FIRST_WEAKEN
         push = AVOID_CONSTANT + variable

@@ -34,6 +34,7 @@ from actionkit import Behaviour, Frame, Layer, Stack
 
 from .chase import BALL_RADIUS, SCAN_PAN, SCAN_PERIOD, SCAN_TILT, TURN_ADJUSTMENT, walk_to_ball
 from .contract import FRAME_RATE, Command, Percept, RobotLimits
+from .kick import good_step
 from .positioning import wrap_angle
 from .reactive import AvoidObstacle, Gait, Sidestep, Stand
 from .robot import RobotInfo
@@ -53,6 +54,8 @@ WALK_NEAR = 0.8
 OWN_GOAL_NEAR = 1.0  # m of its own goal line: no walking to the ball there (VII.2; ours)
 BEHIND_DISTANCE = 0.24  # m: body centre behind the ball on the ball-to-target line: the ball at the paws
 DEFEND_DISTANCE = 1.0  # m from the ball toward its own goal: the defender's spot (VII, Fig. 6; ours)
+SUPPORT_AHEAD = 0.6  # m goalward of the ball, and ...
+SUPPORT_SIDE = 0.7  # m across toward the middle: a third field player's spot (ours)
 ROTATE_FAR = 0.6  # m from the spot: face the spot beyond, the ball-target within ALIGN_NEAR (VII.3)
 ALIGN_NEAR = 0.15
 ROUND_OFFSET = 0.30  # m beside the ball: the waypoint when the ball lies between robot and spot
@@ -61,12 +64,14 @@ KICK_SPOT = 0.08  # m from the spot, and ...
 KICK_AIM = 0.25  # rad off the ball-target: "reached with a certain precision" (VII.4; ours)
 KICK_REACH = 0.27  # m from the body centre, and KICK_HEADING rad: the ball is at the paws
 KICK_HEADING = 0.22
+KICK_CREEP = 0.04  # m/s forward while waiting for a good step to kick at (ours)
 DRIBBLE_AFTER = 4.0  # s of positioning without a kick: dribble instead (VII.5 "for a longer time")
 DRIBBLE_TIME = 2.0  # s a dribble lasts (VII.5 "for some time"); also after a kick-off
 DRIBBLE_CLOSE = 0.35  # m: near, align the ball by lateral motion; far, steer at it (VII.5)
 AREA_MARGIN = 0.12  # m: a field player this near its own penalty area steps out (ours)
 BALL_AREA_MARGIN = 0.05  # m: a ball this near its own penalty area is the goalie's (ours)
 GOALIE_INSET = 0.25  # m inside its goal line: where the goalkeeper stands (as skills.goalkeeping)
+AVOID_REACH, AVOID_FULL = 0.45, 0.30  # m: obstacle avoidance in a game, short of a ball fight (ours)
 KICK = "forward_kick"
 
 
@@ -76,7 +81,8 @@ def soccer_sensors(info: RobotInfo) -> Any:
     d = info.attack_direction
     geometry = {"attack": d, "half_length": info.field_length / 2, "half_width": info.field_width / 2,
                 "goal_half": info.goal_width / 2, "area_depth": info.penalty_depth,
-                "area_half": info.penalty_width / 2, "goalie": info.team_index == 0}
+                "area_half": info.penalty_width / 2, "goalie": info.team_index == 0,
+                "goalie_number": info.number - info.team_index}
 
     def sensors(frame: Frame) -> dict[str, Any]:
         p: Percept = frame.percept
@@ -92,10 +98,12 @@ def soccer_sensors(info: RobotInfo) -> Any:
             near_goal = o.confidence >= 0.3 and abs(o.x - goal_x) < 0.6
             if near_goal and (keeper is None or abs(o.y) < abs(keeper[1])):
                 keeper = (o.x, o.y)
-        return {**geometry, "frame": p.frame, "ball_confidence": ball.confidence,
+        mates = tuple((r.number, r.x, r.y) for r in p.teammates if r.confidence >= 0.3)
+        return {**geometry, "frame": p.frame, "mates": mates, "ball_confidence": ball.confidence,
                 "ball_distance": ball.distance, "ball_heading": ball.heading,
                 "ball_x": ball.field_x, "ball_y": ball.field_y,
                 "x": pose.x, "y": pose.y, "theta": pose.theta, "fallen": p.fallen, "special": p.special,
+                "step_phase": p.step_phase,
                 "obstacle_distance": nearest[0], "obstacle_heading": nearest[1], "keeper": keeper}
 
     return sensors
@@ -160,16 +168,22 @@ def _walk_to(s: Mapping[str, Any], x: float, y: float, facing: float, limits: Ro
 
 # ----- body layer ---------------------------------------------------------------------------
 class KickMotion(Behaviour):
-    """Body layer: fire the kick the soccer layer asks for, once a request (its ``kick`` actuator
-    is (kick name, the frame asked): an abstract actuator keeps its value between writes, R8)."""
+    """Body layer: fire the kick the soccer layer asks for, once a request, at a good walk step
+    (seed 001 4.3.1.8: an ERS-7 kick fired off its good steps is weak and wild; the soccer layer
+    keeps the robot stepping meanwhile). Its ``kick`` actuator is (kick name, the frame asked):
+    an abstract actuator keeps its value between writes (R8), so a request is only good until
+    the soccer layer's next step."""
 
     def __init__(self) -> None:
         super().__init__()
         self.fired = -1
 
     def activation(self) -> float:
-        kick = self.sensors.get("kick")
-        return 1.0 if kick is not None and kick[1] != self.fired else 0.0
+        s = self.sensors
+        kick = s.get("kick")
+        if kick is None or kick[1] == self.fired or s["frame"] - kick[1] >= SOCCER_PERIOD:
+            return 0.0
+        return 1.0 if good_step(kick[0], False, s["step_phase"]) else 0.0
 
     def execute(self) -> None:
         name, self.fired = self.sensors["kick"]
@@ -250,8 +264,14 @@ class PositionBehindBall(Behaviour):
         s = self.sensors
         bx, by = s["ball_x"], s["ball_y"]
         tx, ty = s.get("ball_target") or (s["attack"] * s["half_length"], 0.0)
-        if s.get("role") == "defensive":  # toward its own goal: "behind" the ball by -DEFEND_DISTANCE
+        role = s.get("role")
+        if role == "defensive":  # toward its own goal: "behind" the ball by -DEFEND_DISTANCE
             x, y, _, _ = _behind(bx, by, tx, ty, -DEFEND_DISTANCE)
+            facing = math.atan2(by - y, bx - x)
+        elif role == "supporting":  # ahead of the ball, toward the middle (ours, see RoleAssignment)
+            x = max(-s["half_length"] + 0.3, min(s["half_length"] - 0.3, bx + s["attack"] * SUPPORT_AHEAD))
+            y = by - math.copysign(SUPPORT_SIDE, by) if abs(by) > 0.2 else by + SUPPORT_SIDE
+            y = max(-s["half_width"] + 0.3, min(s["half_width"] - 0.3, y))
             facing = math.atan2(by - y, bx - x)
         else:
             x, y, ux, uy = _behind(bx, by, tx, ty, BEHIND_DISTANCE)
@@ -273,7 +293,7 @@ class PositionBehindBall(Behaviour):
         x, y, facing = self.spot()
         self.positioning_steps += 1
         bx, by = s["ball_x"], s["ball_y"]
-        if s.get("role") != "defensive":
+        if s.get("role") == "offensive":
             # the side of the ball-to-target line the robot is on, decided only when clearly on one
             lx, ly = math.cos(facing), math.sin(facing)
             across = (s["x"] - bx) * -ly + (s["y"] - by) * lx
@@ -307,8 +327,12 @@ class KickBall(Behaviour):
         return 1.0 if at_paws and aim < KICK_AIM else 0.0
 
     def execute(self) -> None:
-        self.write("gait_target", (0.0, 0.0, 0.0))
-        self.write("kick", (KICK, self.sensors["frame"]))
+        s = self.sensors
+        tx, ty = s.get("ball_target") or (s["attack"] * s["half_length"], 0.0)
+        aim = wrap_angle(math.atan2(ty - s["y"], tx - s["x"]) - s["theta"])
+        # creep on, so the walk phase reaches a good step, turning onto the ball-target
+        self.write("gait_target", (KICK_CREEP, 0.0, TURN_ADJUSTMENT * aim))
+        self.write("kick", (KICK, s["frame"]))
         self.position.positioning_steps = 0
 
 
@@ -436,10 +460,20 @@ class RoleAssignment(Behaviour):
         if last is not None and math.hypot(here[0] - last[0], here[1] - last[1]) > 0.5:
             self.kickoff_until = frame + round(DRIBBLE_TIME * FRAME_RATE)  # placed: a kick-off
         self.last_pose = here
+        if role == "defensive" and self._behind_mate(s):
+            role = "supporting"
         self.write("role", role)
         own = (-a * s["half_length"], 0.0)
         self.write("ball_target", own if role == "defensive" else goal)
         self.write("kickoff", frame < self.kickoff_until and role == "offensive")
+
+
+    def _behind_mate(self, s: Mapping[str, Any]) -> bool:
+        """Another field player that does not claim the ball is nearer its own goal than this one."""
+        claim = self.control.known_claim(s["frame"])
+        skip = (s["goalie_number"], claim[1] if claim is not None else -1)
+        back = -s["attack"]
+        return any(x * back > s["x"] * back for n, x, _ in s["mates"] if n not in skip)
 
 
 def nimbro_stack(info: RobotInfo, control: BallControl) -> Stack:
@@ -450,9 +484,9 @@ def nimbro_stack(info: RobotInfo, control: BallControl) -> Stack:
     dribble = DribbleBall(position, limits)
     stand, sidestep, leave = Stand(), Sidestep(limits), LeaveOwnArea(limits)
     soccer: list[Behaviour] = [stand, SearchBall(limits), WalkToBall(limits), position, kick, dribble,
-                               AvoidObstacle(), sidestep, Goalkeeping(limits), leave]
+                               AvoidObstacle(AVOID_REACH, AVOID_FULL), sidestep, Goalkeeping(limits), leave]
     inhibits: dict[Behaviour, list[Behaviour]] = {b: [stand] for b in soccer if b not in (stand, leave)}
-    inhibits[dribble] = [stand, kick]  # VII.5: dribbling inhibits kicking
+    inhibits[dribble] = [stand, kick, position]  # VII.5: inhibits kicking; replaces positioning
     inhibits[kick] = [stand, position]  # kicking, the robot stops positioning
     inhibits[sidestep] = [b for b in soccer if b not in (sidestep, leave)]
     inhibits[leave] = [b for b in soccer if b is not leave]
