@@ -64,6 +64,8 @@ KICK_SPOT = 0.08  # m from the spot, and ...
 KICK_AIM = 0.25  # rad off the ball-target: "reached with a certain precision" (VII.4; ours)
 KICK_REACH = 0.27  # m from the body centre, and KICK_HEADING rad: the ball is at the paws
 KICK_HEADING = 0.22
+CONTESTED_AIM = 0.9  # rad off the ball-target: a kick at the paws with an opponent within ...
+CONTESTED_DISTANCE = 0.45  # m (ours)
 KICK_CREEP = 0.04  # m/s forward while waiting for a good step to kick at (ours)
 DRIBBLE_AFTER = 4.0  # s of positioning without a kick: dribble instead (VII.5 "for a longer time")
 DRIBBLE_TIME = 2.0  # s a dribble lasts (VII.5 "for some time"); also after a kick-off
@@ -72,6 +74,10 @@ AREA_MARGIN = 0.12  # m: a field player this near its own penalty area steps out
 BALL_AREA_MARGIN = 0.05  # m: a ball this near its own penalty area is the goalie's (ours)
 GOALIE_INSET = 0.25  # m inside its goal line: where the goalkeeper stands (as skills.goalkeeping)
 AVOID_REACH, AVOID_FULL = 0.45, 0.30  # m: obstacle avoidance in a game, short of a ball fight (ours)
+GAZE_LOWEST = -0.95  # rad of head tilt: an ERS-7's chin and mouth hide a ball right below a head
+# pushed lower than -1.0 rad (sim.ers7.CHIN_BLIND_TILT); above it the ball at the paws is in view
+THIRD_ATTACKS = 1.0
+SPOT_MARGIN = 0.12  # m inside the field's lines: a spot a robot's body can reach (ours)
 KICK = "forward_kick"
 
 
@@ -88,10 +94,13 @@ def soccer_sensors(info: RobotInfo) -> Any:
         p: Percept = frame.percept
         ball, pose = p.ball, p.pose
         nearest = (math.inf, 0.0)
-        for group in (p.opponents, p.teammates):
-            for r in group:
-                if r.confidence >= 0.3 and r.distance < nearest[0]:
-                    nearest = (r.distance, r.heading)
+        for r in p.opponents:
+            if r.confidence >= 0.3 and r.distance < nearest[0]:
+                nearest = (r.distance, r.heading)
+        opponent = nearest[0]
+        for r in p.teammates:
+            if r.confidence >= 0.3 and r.distance < nearest[0]:
+                nearest = (r.distance, r.heading)
         keeper = None
         goal_x = d * info.field_length / 2
         for o in p.opponents:
@@ -103,8 +112,8 @@ def soccer_sensors(info: RobotInfo) -> Any:
                 "ball_distance": ball.distance, "ball_heading": ball.heading,
                 "ball_x": ball.field_x, "ball_y": ball.field_y,
                 "x": pose.x, "y": pose.y, "theta": pose.theta, "fallen": p.fallen, "special": p.special,
-                "step_phase": p.step_phase,
-                "obstacle_distance": nearest[0], "obstacle_heading": nearest[1], "keeper": keeper}
+                "step_phase": p.step_phase, "obstacle_distance": nearest[0], "obstacle_heading": nearest[1],
+                "opponent_distance": opponent, "keeper": keeper}
 
     return sensors
 
@@ -145,6 +154,28 @@ def _behind(bx: float, by: float, tx: float, ty: float, distance: float) -> tupl
     n = math.hypot(ux, uy) or 1.0
     ux, uy = ux / n, uy / n
     return bx - ux * distance, by - uy * distance, ux, uy
+
+
+def _on_field(s: Mapping[str, Any], x: float, y: float) -> bool:
+    return abs(x) <= s["half_length"] - SPOT_MARGIN and abs(y) <= s["half_width"] - SPOT_MARGIN
+
+
+def _spot_on_field(s: Mapping[str, Any], bx: float, by: float, facing: float) -> tuple[float, float, float]:
+    """A ball at a line has its spot behind it off the field: the spot ``BEHIND_DISTANCE`` from
+    the ball turned the least way round it onto the field, the kick then along the line; of two
+    turns alike, the one kicking more toward the opponent goal, then away from the middle (ours)."""
+    best: Optional[tuple[float, float, float, float]] = None
+    for k in range(1, 13):
+        for sign in (1.0, -1.0):
+            a = facing + sign * k * math.pi / 12
+            x, y = bx - BEHIND_DISTANCE * math.cos(a), by - BEHIND_DISTANCE * math.sin(a)
+            if _on_field(s, x, y):
+                score = s["attack"] * math.cos(a) + 0.5 * math.copysign(1.0, by) * math.sin(a)
+                if best is None or score > best[3]:
+                    best = (x, y, a, score)
+        if best is not None:
+            return best[0], best[1], best[2]
+    return bx, by, facing
 
 
 def _walk_to(s: Mapping[str, Any], x: float, y: float, facing: float, limits: RobotLimits,
@@ -191,7 +222,8 @@ class KickMotion(Behaviour):
 
 
 class Gaze(Behaviour):
-    """VII.7, gaze control: the head on the ball while it is known, else sweeping for it."""
+    """VII.7, gaze control: the head on the ball while it is known (tilted no lower than
+    ``GAZE_LOWEST``, so a ball at the paws stays in view), else sweeping for it."""
 
     def __init__(self, limits: RobotLimits) -> None:
         super().__init__()
@@ -204,7 +236,7 @@ class Gaze(Behaviour):
             bx, by = d * math.cos(h), d * math.sin(h)
             ahead = max(bx - limits.camera_forward, 0.02)
             tilt = -math.atan2(limits.camera_height - BALL_RADIUS, math.hypot(ahead, by))
-            self.write("head", (math.atan2(by, ahead), tilt))
+            self.write("head", (math.atan2(by, ahead), tilt if tilt > GAZE_LOWEST else GAZE_LOWEST))
         else:
             phase = 2 * math.pi * s["frame"] / (SCAN_PERIOD * FRAME_RATE)
             self.write("head", (SCAN_PAN * math.sin(phase), SCAN_TILT))
@@ -276,6 +308,8 @@ class PositionBehindBall(Behaviour):
         else:
             x, y, ux, uy = _behind(bx, by, tx, ty, BEHIND_DISTANCE)
             facing = math.atan2(uy, ux)
+            if not _on_field(s, x, y):
+                x, y, facing = _spot_on_field(s, bx, by, facing)
         if not s["goalie"] and _in_own_area(s, x, y, AREA_MARGIN + 0.05):  # stay outside (ours)
             own_x = -s["attack"] * s["half_length"]
             x = own_x + s["attack"] * (s["area_depth"] + AREA_MARGIN + 0.1)
@@ -310,27 +344,41 @@ class PositionBehindBall(Behaviour):
 
 
 class KickBall(Behaviour):
-    """VII.4: at the spot behind the ball, aimed at the ball-target (or the ball at the paws by
-    chance, aimed well enough), stop and kick; an attacker only."""
+    """VII.4: at the spot behind the ball, aimed at the ball-target, stop and kick; the ball at
+    the paws by chance, kick it if aimed roughly at the opponent goal: an attacker when an
+    opponent contests the ball, a defender or supporter always (a clearance)."""
 
     def __init__(self, position: PositionBehindBall) -> None:
         super().__init__()
         self.position = position
 
+    def _target(self) -> tuple[float, float]:
+        s = self.sensors
+        if s.get("role") == "offensive":
+            return s.get("ball_target") or (s["attack"] * s["half_length"], 0.0)
+        return s["attack"] * s["half_length"], 0.0
+
     def activation(self) -> float:
         s = self.sensors
-        if s.get("role") != "offensive" or s["ball_confidence"] < BALL_SURE or s["special"]:
+        role = s.get("role")
+        if role == "goalie" or s["ball_confidence"] < BALL_SURE or s["special"]:
             return 0.0
-        tx, ty = s.get("ball_target") or (s["attack"] * s["half_length"], 0.0)
+        if not (s["ball_distance"] < KICK_REACH and abs(s["ball_heading"]) < KICK_HEADING):
+            return 0.0  # not at the paws
+        tx, ty = self._target()
         aim = abs(wrap_angle(math.atan2(ty - s["y"], tx - s["x"]) - s["theta"]))
-        at_paws = s["ball_distance"] < KICK_REACH and abs(s["ball_heading"]) < KICK_HEADING
-        return 1.0 if at_paws and aim < KICK_AIM else 0.0
+        if role == "offensive":
+            if aim < KICK_AIM:
+                return 1.0
+            contested = s["opponent_distance"] < CONTESTED_DISTANCE
+            return 1.0 if aim < CONTESTED_AIM and contested else 0.0  # beats losing the ball (ours)
+        return 1.0 if aim < CONTESTED_AIM else 0.0
 
     def execute(self) -> None:
         s = self.sensors
-        tx, ty = s.get("ball_target") or (s["attack"] * s["half_length"], 0.0)
+        tx, ty = self._target()
         aim = wrap_angle(math.atan2(ty - s["y"], tx - s["x"]) - s["theta"])
-        # creep on, so the walk phase reaches a good step, turning onto the ball-target
+        # creep on, so the walk phase reaches a good step, turning onto the target
         self.write("gait_target", (KICK_CREEP, 0.0, TURN_ADJUSTMENT * aim))
         self.write("kick", (KICK, s["frame"]))
         self.position.positioning_steps = 0
@@ -461,7 +509,7 @@ class RoleAssignment(Behaviour):
             self.kickoff_until = frame + round(DRIBBLE_TIME * FRAME_RATE)  # placed: a kick-off
         self.last_pose = here
         if role == "defensive" and self._behind_mate(s):
-            role = "supporting"
+            role = "offensive" if THIRD_ATTACKS else "supporting"
         self.write("role", role)
         own = (-a * s["half_length"], 0.0)
         self.write("ball_target", own if role == "defensive" else goal)
