@@ -14,7 +14,11 @@ Three layers on :mod:`actionkit.reactive`, at NimbRo's rates' ratios on our 30 H
 - **tactics** (every 4th frame, VIII): :class:`RoleAssignment` negotiates roles by ball-control
   claims (:mod:`skills.roles`) and configures the soccer layer through abstract actuators:
   ``role`` (offensive, defensive, goalie) and ``ball_target`` (the opponent goal's open side
-  for an attacker, its own goal for a defender, VII).
+  for an attacker, its own goal for a defender, VII). NimbRo played two field players: while
+  one claims the ball the other defends. With three, only the non-claimer nearer its own goal
+  defends and the other attacks as well (ours: over six games of 2 x 120 s against the
+  chasers, seeds 300-302, the third player positioned ahead of the ball made 0.0 goals a
+  game, attacking +1.8).
 
 The sensors (:func:`soccer_sensors`) are the world model's ball, pose and obstacles in
 field and robot coordinates, and the game geometry. An ERS-7 kicks with both front legs
@@ -54,8 +58,6 @@ WALK_NEAR = 0.8
 OWN_GOAL_NEAR = 1.0  # m of its own goal line: no walking to the ball there (VII.2; ours)
 BEHIND_DISTANCE = 0.24  # m: body centre behind the ball on the ball-to-target line: the ball at the paws
 DEFEND_DISTANCE = 1.0  # m from the ball toward its own goal: the defender's spot (VII, Fig. 6; ours)
-SUPPORT_AHEAD = 0.6  # m goalward of the ball, and ...
-SUPPORT_SIDE = 0.7  # m across toward the middle: a third field player's spot (ours)
 ROTATE_FAR = 0.6  # m from the spot: face the spot beyond, the ball-target within ALIGN_NEAR (VII.3)
 ALIGN_NEAR = 0.15
 ROUND_OFFSET = 0.30  # m beside the ball: the waypoint when the ball lies between robot and spot
@@ -76,7 +78,6 @@ GOALIE_INSET = 0.25  # m inside its goal line: where the goalkeeper stands (as s
 AVOID_REACH, AVOID_FULL = 0.45, 0.30  # m: obstacle avoidance in a game, short of a ball fight (ours)
 GAZE_LOWEST = -0.95  # rad of head tilt: an ERS-7's chin and mouth hide a ball right below a head
 # pushed lower than -1.0 rad (sim.ers7.CHIN_BLIND_TILT); above it the ball at the paws is in view
-THIRD_ATTACKS = 1.0
 SPOT_MARGIN = 0.12  # m inside the field's lines: a spot a robot's body can reach (ours)
 KICK = "forward_kick"
 
@@ -157,7 +158,7 @@ def _behind(bx: float, by: float, tx: float, ty: float, distance: float) -> tupl
 
 
 def _on_field(s: Mapping[str, Any], x: float, y: float) -> bool:
-    return abs(x) <= s["half_length"] - SPOT_MARGIN and abs(y) <= s["half_width"] - SPOT_MARGIN
+    return bool(abs(x) <= s["half_length"] - SPOT_MARGIN and abs(y) <= s["half_width"] - SPOT_MARGIN)
 
 
 def _spot_on_field(s: Mapping[str, Any], bx: float, by: float, facing: float) -> tuple[float, float, float]:
@@ -283,7 +284,8 @@ class WalkToBall(Behaviour):
 
 class PositionBehindBall(Behaviour):
     """VII.3: go to the spot behind the ball on the ball-to-target line (a defender: between ball
-    and own goal, facing the ball), round the ball on the chosen side if it is in the way."""
+    and own goal, facing the ball), round the ball on the chosen side if it is in the way; a
+    spot off the field (a ball at a line) turns round the ball onto it (``_spot_on_field``)."""
 
     def __init__(self, limits: RobotLimits) -> None:
         super().__init__()
@@ -299,11 +301,6 @@ class PositionBehindBall(Behaviour):
         role = s.get("role")
         if role == "defensive":  # toward its own goal: "behind" the ball by -DEFEND_DISTANCE
             x, y, _, _ = _behind(bx, by, tx, ty, -DEFEND_DISTANCE)
-            facing = math.atan2(by - y, bx - x)
-        elif role == "supporting":  # ahead of the ball, toward the middle (ours, see RoleAssignment)
-            x = max(-s["half_length"] + 0.3, min(s["half_length"] - 0.3, bx + s["attack"] * SUPPORT_AHEAD))
-            y = by - math.copysign(SUPPORT_SIDE, by) if abs(by) > 0.2 else by + SUPPORT_SIDE
-            y = max(-s["half_width"] + 0.3, min(s["half_width"] - 0.3, y))
             facing = math.atan2(by - y, bx - x)
         else:
             x, y, ux, uy = _behind(bx, by, tx, ty, BEHIND_DISTANCE)
@@ -346,7 +343,7 @@ class PositionBehindBall(Behaviour):
 class KickBall(Behaviour):
     """VII.4: at the spot behind the ball, aimed at the ball-target, stop and kick; the ball at
     the paws by chance, kick it if aimed roughly at the opponent goal: an attacker when an
-    opponent contests the ball, a defender or supporter always (a clearance)."""
+    opponent contests the ball, a defender always (a clearance)."""
 
     def __init__(self, position: PositionBehindBall) -> None:
         super().__init__()
@@ -479,9 +476,11 @@ class LeaveOwnArea(Behaviour):
 # ----- tactics ------------------------------------------------------------------------------
 class RoleAssignment(Behaviour):
     """VIII.1: role negotiation by ball-control claims (``skills.roles.BallControl``), the
-    positioning utility from the deviation from the spot behind the ball; writes ``role`` and
-    ``ball_target`` (the opponent goal's side its keeper leaves open, or its own goal for a
-    defender) and, the first ``DRIBBLE_TIME`` after a kick-off, ``kickoff``."""
+    positioning utility from the deviation from the spot behind the ball; writes ``role`` (the
+    claim's, but a defender with another non-claiming field player nearer its own goal
+    attacks: ours, for three field players) and ``ball_target`` (the opponent goal's side its
+    keeper leaves open, or its own goal for a defender) and, the first ``DRIBBLE_TIME`` after
+    a kick-off, ``kickoff``."""
 
     def __init__(self, control: BallControl) -> None:
         super().__init__()
@@ -509,7 +508,7 @@ class RoleAssignment(Behaviour):
             self.kickoff_until = frame + round(DRIBBLE_TIME * FRAME_RATE)  # placed: a kick-off
         self.last_pose = here
         if role == "defensive" and self._behind_mate(s):
-            role = "offensive" if THIRD_ATTACKS else "supporting"
+            role = "offensive"  # of two non-claimers, only the one nearer its own goal defends (ours)
         self.write("role", role)
         own = (-a * s["half_length"], 0.0)
         self.write("ball_target", own if role == "defensive" else goal)
