@@ -56,13 +56,19 @@ class Radio:
         self._rng = random.Random(seed)
         self._queue: dict[int, list[tuple[int, RadioMessage]]] = defaultdict(list)
         self._teams: dict[int, int] = {}
+        self._members: dict[int, list[int]] = {}  # team -> its robots, in the order they joined
         self.sent = 0
         self.delivered = 0
         self.lost = 0
 
     def join(self, number: int, team: int) -> None:
         """Register robot ``number`` as a member of ``team``."""
+        old = self._teams.get(number)
+        if old is not None:
+            self._members[old].remove(number)
         self._teams[number] = team
+        # the receivers in the order of self._teams (a robot joining again keeps its place)
+        self._members[team] = [n for n, t in self._teams.items() if t == team]
 
     def send(self, sender: int, payload: Any, frame: int, size: Optional[int] = None) -> None:
         """Broadcast ``payload`` from ``sender`` to its teammates.
@@ -85,14 +91,22 @@ class Radio:
         due = frame + cfg.delay
         message = _new(RadioMessage, (sender, payload, frame))
         self.sent += 1
-        for receiver, their_team in self._teams.items():
-            if receiver == sender or their_team != team:
+        spread = jitter + 1
+        bits = spread.bit_length()
+        for receiver in self._members[team]:
+            if receiver == sender:
                 continue
             if loss and rng.random() < loss:
                 self.lost += 1
                 continue
-            # randrange(jitter + 1) draws exactly as randint(0, jitter), one call cheaper.
-            arrival = due + (rng.randrange(jitter + 1) if jitter else 0)
+            arrival = due
+            if jitter:
+                # rng.randrange(spread), drawn as CPython's Random._randbelow draws it (the same
+                # numbers for a seed), without randrange's Python-level calls
+                r = rng.getrandbits(bits)
+                while r >= spread:
+                    r = rng.getrandbits(bits)
+                arrival += r
             self._queue[receiver].append((arrival, message))
 
     def receive(self, receiver: int, frame: int) -> tuple[RadioMessage, ...]:
