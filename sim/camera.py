@@ -105,6 +105,8 @@ _IR_SD: Final[float] = P.IR_SD
 _BALL_R2: Final[float] = BALL_RADIUS * BALL_RADIUS
 _atan2: Final = math.atan2  # no C counterpart in mypyc: a Python call, from a C static
 _hypot: Final = math.hypot
+_FOV_BAND: Final[float] = 1e-7  # rad either side of a field of view's edge: the exact test decides
+_QUICK_FOV: Final[float] = 1.5  # rad: a half field of view below this has the quick test first
 _CHIN_BLIND_TILT: Final[float] = P.CHIN_BLIND_TILT
 _CHIN_BLIND_RANGE: Final[float] = P.CHIN_BLIND_RANGE
 _GOAL_SIGHT: Final[float] = P.GOAL_SIGHT
@@ -166,14 +168,30 @@ def see_robots(eye: Eye, others: Sequence[Eye], rng: Noise) -> tuple[RobotSighti
     half_hfov, half_vfov = eye.hfov / 2, eye.vfov / 2
     drop = eye.cam_z - _ROBOT_CENTRE  # camera height over a robot's centre
     uniform, normal = rng.uniform, rng.normal
+    # A robot well outside the horizontal field of view is told by the sine and cosine of its
+    # bearing off the camera's axis, without the arctangent: only a bearing within _FOV_BAND
+    # of the edge takes the exact test, so every decision is the exact test's.
+    quick = half_hfov < _QUICK_FOV
+    ca, sa = math.cos(a + pan), math.sin(a + pan)
+    tan_out = math.tan(half_hfov + _FOV_BAND) if quick else 0.0
+    tan_in = math.tan(half_hfov - _FOV_BAND) if quick else 0.0
     out = []
     for other in others:
         ox, oy = other.x, other.y
         dx, dy = ox - cx, oy - cy
+        inside = False
+        if quick:
+            along = ca * dx + sa * dy
+            across = sa * dx - ca * dy
+            if across < 0.0:
+                across = -across
+            if along <= 0.0 or across > tan_out * along:
+                continue  # behind the camera, or well beside its field of view
+            inside = across < tan_in * along
         d_cam = _hypot(dx, dy)
         if d_cam > _ROBOT_RANGE or d_cam < 1e-6:
             continue
-        if abs((_atan2(dy, dx) - a - pan + _PI) % _TWO_PI - _PI) > half_hfov:
+        if not inside and abs((_atan2(dy, dx) - a - pan + _PI) % _TWO_PI - _PI) > half_hfov:
             continue
         if abs(-_atan2(drop, d_cam) - tilt) > half_vfov:
             continue

@@ -66,6 +66,9 @@ _new: Final = tuple.__new__
 # math.hypot and math.atan2 have no C counterpart in mypyc: held in Final names, a compiled
 # call skips the lookup of the math module's attribute (math.cos, sin, exp are C calls).
 _hypot: Final = math.hypot
+# Squared distances decide a gate when far from it (a relative 1e-9 is far beyond their rounding):
+# the decision is then hypot's, bit for bit, and hypot is called only near the gate.
+_SLACK: Final = 1.0 + 1e-9
 _atan2: Final = math.atan2
 
 
@@ -320,8 +323,12 @@ class WorldModel:
         best = None
         best_d = _INF
         for t in self._opponents:
-            gap = _hypot(t.x - fx, t.y - fy)
-            if gap < best_d and gap < t.gate(when, SHARED_OPPONENT_GATE):
+            dx, dy = t.x - fx, t.y - fy
+            gate = t.gate(when, SHARED_OPPONENT_GATE)
+            if not _within(dx, dy, gate if gate < best_d else best_d):
+                continue
+            gap = _hypot(dx, dy)
+            if gap < best_d and gap < gate:
                 best, best_d = t, gap
         if best is None:
             self._opponents.append(_Track(-1, fx, fy, conf, when))
@@ -355,8 +362,12 @@ class WorldModel:
             for t in tracks:
                 if t.time == now:
                     continue  # taken by another robot seen this frame
-                gap = _hypot(t.x - fx, t.y - fy)
-                if gap < best_d and gap < t.gate(now):
+                dx, dy = t.x - fx, t.y - fy
+                gate = t.gate(now)
+                if not _within(dx, dy, gate if gate < best_d else best_d):
+                    continue
+                gap = _hypot(dx, dy)
+                if gap < best_d and gap < gate:
                     best, best_d = t, gap
             if best is None:
                 tracks.append(_Track(number, fx, fy, 1.0, now))
@@ -366,7 +377,7 @@ class WorldModel:
         if seen and len(tracks) > seen:
             fresh = [t for t in tracks if t.time == now]
             for t in tracks:
-                if t.time != now and any(_hypot(t.x - f.x, t.y - f.y) < OBSTACLE_GATE for f in fresh):
+                if t.time != now and any(_near(t.x - f.x, t.y - f.y, OBSTACLE_GATE) for f in fresh):
                     t.conf = 0.0  # a ghost of a robot seen elsewhere now
                     stale = True
         if stale:
@@ -401,6 +412,17 @@ class WorldModel:
         if len(seen) > 1:
             seen.sort(key=_BY_DISTANCE)
         return tuple(seen)
+
+
+def _within(dx: float, dy: float, limit: float) -> bool:
+    """Could ``hypot(dx, dy) < limit`` hold? False only when the squares say surely not: a
+    cheap test ahead of the exact one, so every decision stays the one ``hypot`` makes."""
+    return dx * dx + dy * dy <= limit * limit * _SLACK
+
+
+def _near(dx: float, dy: float, limit: float) -> bool:
+    """``hypot(dx, dy) < limit``, exactly, with ``hypot`` called only near the limit."""
+    return dx * dx + dy * dy <= limit * limit * _SLACK and _hypot(dx, dy) < limit
 
 
 def _seen(number: int, x: float, y: float, conf: float, px: float, py: float,

@@ -3,10 +3,13 @@
 from collections import Counter
 
 from sim.runner import build_world, load_player, play
+from sim.tournament import pairing_diff, round_robin
+
+NIMBRO, CHASERS = "players/nimbro.py", "players/chasers.py"
 
 
 def test_nimbro_plays_a_match_negotiating_roles_in_three_layers():
-    nimbro, chasers = load_player("players/nimbro.py"), load_player("players/chasers.py")
+    nimbro, chasers = load_player(NIMBRO), load_player(CHASERS)
     world = build_world(nimbro, 4, chasers, 4, seed=3, task="match")
     world.referee.set_half_seconds(30.0)
     roles, claims, kicks, active = Counter(), Counter(), Counter(), Counter()
@@ -35,3 +38,12 @@ def test_nimbro_plays_a_match_negotiating_roles_in_three_layers():
     assert sum(kicks.values()) > 0
     for name in ("PositionBehindBall", "KickBall", "Goalkeeping", "RoleAssignment", "Gaze", "KickMotion"):
         assert active[name] > 0, name
+
+
+def test_nimbro_beats_the_chasers_over_seeded_matches():
+    # MEASURED_PLACEHOLDER
+    t = round_robin([NIMBRO, CHASERS], 8, seed=300, half_seconds=120.0, workers=2)
+    mean, half, n = pairing_diff(t, NIMBRO, CHASERS)
+    print(f"nimbro v chasers, {n} games of 2 x 120 s: {mean:+.2f} goals a game (95 %: +-{half:.2f}); "
+          f"scores {t.scores}")
+    assert n == 8 and mean >= THRESHOLD_PLACEHOLDER
