@@ -35,6 +35,10 @@ import math
 from dataclasses import dataclass, field
 from typing import Any, NamedTuple, Optional
 
+# A payload's size as the radio counts it: compact JSON, one encoder for every call (json.dumps
+# with separators builds a new one each time; the bytes are the same).
+_encode_json = json.JSONEncoder(separators=(",", ":")).encode
+
 __all__ = [
     "ERS7",
     "FRAME_RATE",
@@ -300,7 +304,7 @@ class Command:
         """Broadcast ``payload`` (JSON-serialisable, at most ``radio_payload`` bytes) to the team."""
         lim = self._limits
         try:
-            size = len(json.dumps(payload, separators=(",", ":")).encode())
+            size = len(_encode_json(payload).encode())
         except (TypeError, ValueError) as exc:
             raise CommandError(f"command radio message {payload!r}: not JSON-serialisable ({exc})") from None
         if size > lim.radio_payload:
