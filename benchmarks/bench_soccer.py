@@ -43,6 +43,14 @@ TEAMS = {"runswift": ROOT / "runswift.py", "nimbro": ROOT / "nimbro.py", "chaser
 PAIRINGS = (("runswift", "chasers"), ("nimbro", "chasers"), ("runswift", "nimbro"))
 
 
+def bare_scene(world: Any) -> None:
+    """Set a match's bodies moving, as in a game, for ``physics_only`` (the cost's baseline)."""
+    for i, robot in enumerate(world.robots):
+        robot.control.velocity = (0.2 if i % 2 else -0.2, 0.05)
+        robot.control.angular_velocity = 0.3
+    world.place_ball(0.0, 0.0, 1.0, 0.4)
+
+
 def match_cost(per_side: int, seconds: float, seed: int) -> tuple[float, float]:
     """CPU seconds of a chasers match with ``per_side`` robots a side, and of its bare physics."""
     chasers = load_player(str(TEAMS["chasers"]))
@@ -54,10 +62,7 @@ def match_cost(per_side: int, seconds: float, seed: int) -> tuple[float, float]:
     play(world, seconds)
     game = time.process_time() - start
     bare = build_world(chasers, per_side, chasers, per_side, seed=seed, task="match")
-    for i, robot in enumerate(bare.robots):  # moving bodies, as in the game
-        robot.control.velocity = (0.2 if i % 2 else -0.2, 0.05)
-        robot.control.angular_velocity = 0.3
-    bare.place_ball(0.0, 0.0, 1.0, 0.4)
+    bare_scene(bare)
     gc.collect()
     start = time.process_time()
     bare.physics_only(int(seconds * FRAME_RATE))

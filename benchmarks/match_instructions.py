@@ -3,7 +3,7 @@
 Runs valgrind's callgrind (``apt-get install valgrind``) on three short programs for each
 team size: build a chasers match and stop (``none``), build it and play ``--seconds``
 (``game``), build it and step its bare physics as long (``bare``, the scene of
-``bench_soccer.match_cost``). Game and bare instructions, less ``none``'s, per robot-frame;
+``bench_soccer.bare_scene``). Game and bare instructions, less ``none``'s, per robot-frame;
 their ratio; and the cost a robot-frame at each size over that at 4 robots. Run it from a
 non-editable install to count the compiled build.
 
@@ -27,6 +27,8 @@ from typing import Optional
 PLAYER = Path(__file__).resolve().parents[1] / "players" / "chasers.py"
 PROGRAM = """
 import sys
+sys.path.insert(0, sys.argv[5])
+from bench_soccer import bare_scene
 from sim.runner import build_world, load_player, play
 per_side, mode, seconds = int(sys.argv[1]), sys.argv[2], float(sys.argv[3])
 chasers = load_player(sys.argv[4])
@@ -35,10 +37,7 @@ world.referee.set_half_seconds(seconds)
 if mode == "game":
     play(world, seconds)
 elif mode == "bare":
-    for i, robot in enumerate(world.robots):
-        robot.control.velocity = (0.2 if i % 2 else -0.2, 0.05)
-        robot.control.angular_velocity = 0.3
-    world.place_ball(0.0, 0.0, 1.0, 0.4)
+    bare_scene(world)
     world.physics_only(round(seconds * 30))
 """
 
@@ -47,7 +46,7 @@ def count(per_side: int, mode: str, seconds: float, folder: str) -> int:
     """Instructions callgrind counts for one program run."""
     out = os.path.join(folder, f"cg.{per_side}.{mode}")
     subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}", sys.executable, "-c",
-                    PROGRAM, str(per_side), mode, str(seconds), str(PLAYER)],
+                    PROGRAM, str(per_side), mode, str(seconds), str(PLAYER), str(Path(__file__).parent)],
                    check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                    env={**os.environ, "PYTHONHASHSEED": "0"})  # the same dict layouts every run
     with open(out) as f:

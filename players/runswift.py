@@ -168,7 +168,6 @@ class FieldPlayer(Skill):
             self.supporter.defend = all(pose.x * back >= t.x * back for t in mates if t is not first)
         self.runSubState()
 
-
     def _step_out(self, percept: Percept) -> None:
         """Walk out of its own penalty area (and its margin) by the nearest edge, not turning."""
         info, pose, command = self.info, percept.pose, self.frame.command

@@ -56,19 +56,17 @@ class Radio:
         self._rng = random.Random(seed)
         self._queue: dict[int, list[tuple[int, RadioMessage]]] = defaultdict(list)
         self._teams: dict[int, int] = {}
-        self._members: dict[int, list[int]] = {}  # team -> its robots, in the order they joined
+        self._members: dict[int, list[int]] = {}  # team -> its robots (from _teams, for send)
         self.sent = 0
         self.delivered = 0
         self.lost = 0
 
     def join(self, number: int, team: int) -> None:
         """Register robot ``number`` as a member of ``team``."""
-        old = self._teams.get(number)
-        if old is not None:
-            self._members[old].remove(number)
         self._teams[number] = team
-        # the receivers in the order of self._teams (a robot joining again keeps its place)
-        self._members[team] = [n for n, t in self._teams.items() if t == team]
+        # each team's receivers, in the order of self._teams (a robot joining again keeps its place)
+        self._members = {t: [n for n, their in self._teams.items() if their == t]
+                         for t in set(self._teams.values())}
 
     def send(self, sender: int, payload: Any, frame: int, size: Optional[int] = None) -> None:
         """Broadcast ``payload`` from ``sender`` to its teammates.

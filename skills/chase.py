@@ -15,7 +15,7 @@ from typing import Optional
 
 from actionkit import Action
 
-from .contract import FRAME_RATE, Command, Percept
+from .contract import FRAME_RATE, Command, Percept, RobotLimits
 from .skill import Skill
 
 __all__ = [
@@ -25,6 +25,7 @@ __all__ = [
     "ChaseBall",
     "FindBall",
     "LookAtBall",
+    "head_at",
     "look_at_ball",
     "walk_to_ball",
 ]
@@ -43,16 +44,19 @@ ROAM_FRAMES = 90  # frames of walking before turning on the spot again
 _SLOWDOWN_SPAN = SLOWDOWN_DISTANCE - STOP_DISTANCE
 
 
+def head_at(x: float, y: float, limits: RobotLimits) -> tuple[float, float]:
+    """(pan, tilt) that point the camera at a ball at (x, y) in the robot's frame."""
+    ahead = x - limits.camera_forward
+    if ahead < 0.02:  # max(ahead, 0.02) without the call (a NaN stays NaN, as with max)
+        ahead = 0.02
+    return math.atan2(y, ahead), -math.atan2(limits.camera_height - BALL_RADIUS, math.hypot(ahead, y))
+
+
 def look_at_ball(command: Command, percept: Percept) -> None:
     """Point the head at the world model's ball."""
     ball = percept.ball
-    limits = command.limits
-    ahead = ball.x - limits.camera_forward
-    if ahead < 0.02:  # max(ahead, 0.02) without the call (a NaN stays NaN, as with max)
-        ahead = 0.02
-    y = ball.y
-    tilt = -math.atan2(limits.camera_height - BALL_RADIUS, math.hypot(ahead, y))
-    command.head(math.atan2(y, ahead), tilt)
+    pan, tilt = head_at(ball.x, ball.y, command.limits)
+    command.head(pan, tilt)
 
 
 def walk_to_ball(heading: float, distance: float, max_forward: float) -> tuple[float, float, float]:

@@ -36,8 +36,9 @@ from typing import Any, Optional
 
 from actionkit import Behaviour, Frame, Layer, Stack
 
-from .chase import BALL_RADIUS, SCAN_PAN, SCAN_PERIOD, SCAN_TILT, TURN_ADJUSTMENT, walk_to_ball
+from .chase import SCAN_PAN, SCAN_PERIOD, SCAN_TILT, TURN_ADJUSTMENT, head_at, walk_to_ball
 from .contract import FRAME_RATE, Command, Percept, RobotLimits
+from .goalkeeping import GOAL_LINE_OFFSET
 from .kick import good_step
 from .positioning import wrap_angle
 from .reactive import AvoidObstacle, Gait, Sidestep, Stand
@@ -62,7 +63,6 @@ ROTATE_FAR = 0.6  # m from the spot: face the spot beyond, the ball-target withi
 ALIGN_NEAR = 0.15
 ROUND_OFFSET = 0.30  # m beside the ball: the waypoint when the ball lies between robot and spot
 SIDE_LOCK = 0.25  # m from the ball-to-target line: the side is decided only beyond this (VII.3)
-KICK_SPOT = 0.08  # m from the spot, and ...
 KICK_AIM = 0.25  # rad off the ball-target: "reached with a certain precision" (VII.4; ours)
 KICK_REACH = 0.27  # m from the body centre, and KICK_HEADING rad: the ball is at the paws
 KICK_HEADING = 0.22
@@ -74,7 +74,6 @@ DRIBBLE_TIME = 2.0  # s a dribble lasts (VII.5 "for some time"); also after a ki
 DRIBBLE_CLOSE = 0.35  # m: near, align the ball by lateral motion; far, steer at it (VII.5)
 AREA_MARGIN = 0.12  # m: a field player this near its own penalty area steps out (ours)
 BALL_AREA_MARGIN = 0.05  # m: a ball this near its own penalty area is the goalie's (ours)
-GOALIE_INSET = 0.25  # m inside its goal line: where the goalkeeper stands (as skills.goalkeeping)
 AVOID_REACH, AVOID_FULL = 0.45, 0.30  # m: obstacle avoidance in a game, short of a ball fight (ours)
 GAZE_LOWEST = -0.95  # rad of head tilt: an ERS-7's chin and mouth hide a ball right below a head
 # pushed lower than -1.0 rad (sim.ers7.CHIN_BLIND_TILT); above it the ball at the paws is in view
@@ -90,24 +89,23 @@ def soccer_sensors(info: RobotInfo) -> Any:
                 "goal_half": info.goal_width / 2, "area_depth": info.penalty_depth,
                 "area_half": info.penalty_width / 2, "goalie": info.team_index == 0,
                 "goalie_number": info.number - info.team_index}
+    goal_x = d * info.field_length / 2
 
     def sensors(frame: Frame) -> dict[str, Any]:
         p: Percept = frame.percept
         ball, pose = p.ball, p.pose
         nearest = (math.inf, 0.0)
+        keeper = None  # the opponent nearest the middle of the goal it guards
         for r in p.opponents:
-            if r.confidence >= 0.3 and r.distance < nearest[0]:
-                nearest = (r.distance, r.heading)
+            if r.confidence >= 0.3:
+                if r.distance < nearest[0]:
+                    nearest = (r.distance, r.heading)
+                if abs(r.x - goal_x) < 0.6 and (keeper is None or abs(r.y) < abs(keeper[1])):
+                    keeper = (r.x, r.y)
         opponent = nearest[0]
         for r in p.teammates:
             if r.confidence >= 0.3 and r.distance < nearest[0]:
                 nearest = (r.distance, r.heading)
-        keeper = None
-        goal_x = d * info.field_length / 2
-        for o in p.opponents:
-            near_goal = o.confidence >= 0.3 and abs(o.x - goal_x) < 0.6
-            if near_goal and (keeper is None or abs(o.y) < abs(keeper[1])):
-                keeper = (o.x, o.y)
         mates = tuple((r.number, r.x, r.y) for r in p.teammates if r.confidence >= 0.3)
         return {**geometry, "frame": p.frame, "mates": mates, "ball_confidence": ball.confidence,
                 "ball_distance": ball.distance, "ball_heading": ball.heading,
@@ -129,6 +127,12 @@ def soccer_actuators(frame: Frame, output: Mapping[str, Any]) -> None:
         command.head(*head)
     if special:
         command.special_action(special)
+
+
+def _ball_target(s: Mapping[str, Any]) -> tuple[float, float]:
+    """The tactics layer's ``ball_target``, the opponent goal's centre until it writes one."""
+    target: Optional[tuple[float, float]] = s.get("ball_target")
+    return target if target is not None else (s["attack"] * s["half_length"], 0.0)
 
 
 def _ramp(x: float, zero: float, one: float) -> float:
@@ -234,10 +238,8 @@ class Gaze(Behaviour):
         s, limits = self.sensors, self.limits
         if s["ball_confidence"] >= BALL_UNSURE:
             d, h = s["ball_distance"], s["ball_heading"]
-            bx, by = d * math.cos(h), d * math.sin(h)
-            ahead = max(bx - limits.camera_forward, 0.02)
-            tilt = -math.atan2(limits.camera_height - BALL_RADIUS, math.hypot(ahead, by))
-            self.write("head", (math.atan2(by, ahead), tilt if tilt > GAZE_LOWEST else GAZE_LOWEST))
+            pan, tilt = head_at(d * math.cos(h), d * math.sin(h), limits)
+            self.write("head", (pan, tilt if tilt > GAZE_LOWEST else GAZE_LOWEST))
         else:
             phase = 2 * math.pi * s["frame"] / (SCAN_PERIOD * FRAME_RATE)
             self.write("head", (SCAN_PAN * math.sin(phase), SCAN_TILT))
@@ -297,7 +299,7 @@ class PositionBehindBall(Behaviour):
         """(x, y, facing) of the target pose now."""
         s = self.sensors
         bx, by = s["ball_x"], s["ball_y"]
-        tx, ty = s.get("ball_target") or (s["attack"] * s["half_length"], 0.0)
+        tx, ty = _ball_target(s)
         role = s.get("role")
         if role == "defensive":  # toward its own goal: "behind" the ball by -DEFEND_DISTANCE
             x, y, _, _ = _behind(bx, by, tx, ty, -DEFEND_DISTANCE)
@@ -348,11 +350,12 @@ class KickBall(Behaviour):
     def __init__(self, position: PositionBehindBall) -> None:
         super().__init__()
         self.position = position
+        self.aim = 0.0  # rad from the heading to the target, as this step's activation found it
 
     def _target(self) -> tuple[float, float]:
         s = self.sensors
         if s.get("role") == "offensive":
-            return s.get("ball_target") or (s["attack"] * s["half_length"], 0.0)
+            return _ball_target(s)
         return s["attack"] * s["half_length"], 0.0
 
     def activation(self) -> float:
@@ -363,7 +366,8 @@ class KickBall(Behaviour):
         if not (s["ball_distance"] < KICK_REACH and abs(s["ball_heading"]) < KICK_HEADING):
             return 0.0  # not at the paws
         tx, ty = self._target()
-        aim = abs(wrap_angle(math.atan2(ty - s["y"], tx - s["x"]) - s["theta"]))
+        self.aim = wrap_angle(math.atan2(ty - s["y"], tx - s["x"]) - s["theta"])  # execute() turns by it
+        aim = abs(self.aim)
         if role == "offensive":
             if aim < KICK_AIM:
                 return 1.0
@@ -373,10 +377,8 @@ class KickBall(Behaviour):
 
     def execute(self) -> None:
         s = self.sensors
-        tx, ty = self._target()
-        aim = wrap_angle(math.atan2(ty - s["y"], tx - s["x"]) - s["theta"])
         # creep on, so the walk phase reaches a good step, turning onto the target
-        self.write("gait_target", (KICK_CREEP, 0.0, TURN_ADJUSTMENT * aim))
+        self.write("gait_target", (KICK_CREEP, 0.0, TURN_ADJUSTMENT * self.aim))
         self.write("kick", (KICK, s["frame"]))
         self.position.positioning_steps = 0
 
@@ -409,7 +411,7 @@ class DribbleBall(Behaviour):
 
     def execute(self) -> None:
         s, limits = self.sensors, self.limits
-        tx, ty = s.get("ball_target") or (s["attack"] * s["half_length"], 0.0)
+        tx, ty = _ball_target(s)
         d, h = s["ball_distance"], s["ball_heading"]
         if d > DRIBBLE_CLOSE:
             self.write("gait_target", walk_to_ball(h, d, limits.max_forward))
@@ -435,7 +437,7 @@ class Goalkeeping(Behaviour):
     def execute(self) -> None:
         s = self.sensors
         a = s["attack"]
-        x = -a * (s["half_length"] - GOALIE_INSET)
+        x = -a * (s["half_length"] - GOAL_LINE_OFFSET)
         y = 0.0
         if s["ball_confidence"] >= BALL_UNSURE:
             gx = -a * s["half_length"]
@@ -513,7 +515,6 @@ class RoleAssignment(Behaviour):
         own = (-a * s["half_length"], 0.0)
         self.write("ball_target", own if role == "defensive" else goal)
         self.write("kickoff", frame < self.kickoff_until and role == "offensive")
-
 
     def _behind_mate(self, s: Mapping[str, Any]) -> bool:
         """Another field player that does not claim the ball is nearer its own goal than this one."""

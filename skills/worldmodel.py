@@ -320,16 +320,7 @@ class WorldModel:
         (within the track's gate), or start one."""
         if not 0.0 < conf <= 1.0:
             return
-        best = None
-        best_d = _INF
-        for t in self._opponents:
-            dx, dy = t.x - fx, t.y - fy
-            gate = t.gate(when, SHARED_OPPONENT_GATE)
-            if not _within(dx, dy, gate if gate < best_d else best_d):
-                continue
-            gap = _hypot(dx, dy)
-            if gap < best_d and gap < gate:
-                best, best_d = t, gap
+        best = _nearest(self._opponents, fx, fy, when, SHARED_OPPONENT_GATE, -_INF)
         if best is None:
             self._opponents.append(_Track(-1, fx, fy, conf, when))
         elif best.conf < conf:
@@ -357,18 +348,7 @@ class WorldModel:
                 continue
             lx, ly = d * math.cos(h), d * math.sin(h)
             fx, fy = px + c * lx - s * ly, py + s * lx + c * ly
-            best = None
-            best_d = _INF
-            for t in tracks:
-                if t.time == now:
-                    continue  # taken by another robot seen this frame
-                dx, dy = t.x - fx, t.y - fy
-                gate = t.gate(now)
-                if not _within(dx, dy, gate if gate < best_d else best_d):
-                    continue
-                gap = _hypot(dx, dy)
-                if gap < best_d and gap < gate:
-                    best, best_d = t, gap
+            best = _nearest(tracks, fx, fy, now, OBSTACLE_GATE, now)  # not one taken this frame
             if best is None:
                 tracks.append(_Track(number, fx, fy, 1.0, now))
             else:
@@ -414,10 +394,26 @@ class WorldModel:
         return tuple(seen)
 
 
-def _within(dx: float, dy: float, limit: float) -> bool:
-    """Could ``hypot(dx, dy) < limit`` hold? False only when the squares say surely not: a
-    cheap test ahead of the exact one, so every decision stays the one ``hypot`` makes."""
-    return dx * dx + dy * dy <= limit * limit * _SLACK
+def _nearest(tracks: list[_Track], fx: float, fy: float, now: float, base: float,
+             taken: float) -> Optional[_Track]:
+    """The track nearest (fx, fy) within its gate at ``now`` (``_Track.gate`` from ``base``),
+    skipping tracks updated at time ``taken``; None if there is none. The squared distance
+    turns a track away when it is surely beyond the gate or the best so far; ``hypot`` decides
+    the rest, so every choice is the one ``hypot`` alone makes."""
+    best = None
+    best_d = _INF
+    for t in tracks:
+        if t.time == taken:
+            continue
+        dx, dy = t.x - fx, t.y - fy
+        gate = t.gate(now, base)
+        limit = gate if gate < best_d else best_d
+        if dx * dx + dy * dy > limit * limit * _SLACK:
+            continue
+        gap = _hypot(dx, dy)
+        if gap < best_d and gap < gate:
+            best, best_d = t, gap
+    return best
 
 
 def _near(dx: float, dy: float, limit: float) -> bool:

@@ -3,9 +3,10 @@
 from collections import Counter
 
 from sim.runner import build_world, load_player, play
-from sim.tournament import pairing_diff, round_robin
 
-NIMBRO, CHASERS = "players/nimbro.py", "players/chasers.py"
+from .matches import CHASERS, against_chasers
+
+NIMBRO = "players/nimbro.py"
 
 
 def test_nimbro_plays_a_match_negotiating_roles_in_three_layers():
@@ -44,8 +45,5 @@ def test_nimbro_beats_the_chasers_over_seeded_matches():
     # 18 games of 2 x 120 s (seeds 300-305 and 400-402, each from both ends) measured +1.50 goals
     # a game (95 %: +0.47 to +2.53); these 8 (seeds 300-303) +1.38; the threshold sits below the
     # interval. Ten-minute games widen the lead: +6.15 over 40 (benchmarks/bench_soccer.py).
-    t = round_robin([NIMBRO, CHASERS], 8, seed=300, half_seconds=120.0, workers=2)
-    mean, half, n = pairing_diff(t, NIMBRO, CHASERS)
-    print(f"nimbro v chasers, {n} games of 2 x 120 s: {mean:+.2f} goals a game (95 %: +-{half:.2f}); "
-          f"scores {t.scores}")
+    _, mean, n = against_chasers(NIMBRO, 8, seed=300, half_seconds=120.0)
     assert n == 8 and mean >= 0.25

@@ -1,18 +1,16 @@
 """players/runswift.py: the 2004 report's action-based team against the chasers baseline."""
 
 from sim.runner import build_world, load_player, play
-from sim.tournament import pairing_diff, round_robin
 
-RUNSWIFT, CHASERS = "players/runswift.py", "players/chasers.py"
+from .matches import CHASERS, against_chasers
+
+RUNSWIFT = "players/runswift.py"
 
 
 def test_runswift_beats_the_chasers_over_seeded_matches():
     # 16 games of 2 x 120 s from seed 100 measured +2.56 goals a game (95 %: +1.62 to +3.51);
     # these 8 (seeds 100-103, each from both ends) +2.88; the threshold sits below the interval.
-    t = round_robin([RUNSWIFT, CHASERS], 8, seed=100, half_seconds=120.0, workers=2)
-    mean, half, n = pairing_diff(t, RUNSWIFT, CHASERS)
-    print(f"runswift v chasers, {n} games of 2 x 120 s: {mean:+.2f} goals a game (95 %: +-{half:.2f}); "
-          f"scores {t.scores}")
+    t, mean, n = against_chasers(RUNSWIFT, 8, seed=100, half_seconds=120.0)
     assert n == 8 and mean >= 1.0
     wins = next(s for s in t.standings if s.team == RUNSWIFT).wins
     assert wins >= 4
