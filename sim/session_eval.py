@@ -200,6 +200,12 @@ def run_limited(work: Callable[[], T], limit: float) -> T:
     A watchdog thread raises the exception in this thread (``PyThreadState_SetAsyncExc``)
     at the deadline and again every ``_REFIRE`` s, so code that swallows it once is still
     stopped; it lands at the next Python instruction boundary, never inside a C call.
+
+    On return nothing is left pending and the interpreter is as it was: if the watchdog
+    fired, a raise it set that has not landed yet is replaced by a private one that is made
+    to land here. (Clearing it with ``SetAsyncExc(id, NULL)`` instead leaves CPython 3.11's
+    eval breaker set for good: every later ``sys.settrace`` run, such as Hypothesis's
+    explain phase, then hangs in that process.)
     """
     target = threading.get_ident()
     watch = _Watchdog(target, limit)
@@ -207,18 +213,42 @@ def run_limited(work: Callable[[], T], limit: float) -> T:
     try:
         return work()
     finally:
-        while True:  # inline, no call: the exception may still land here, until the dog is gone
+        while True:  # inline, no call: a raise may still land here, until the dog is gone
             try:
                 watch.done = True
                 watch.wake.set()
                 watch.join()
-                _async_raise(target, None)  # drop one that was set but has not landed yet
                 break
             except TimeLimitExceeded:
                 pass
+        if watch.fired:
+            _settle(target)
 
 
 _REFIRE = 0.05  # s between raises once the limit has passed
+
+
+class _Settled(BaseException):
+    """The private raise :func:`_settle` makes land, replacing a pending TimeLimitExceeded."""
+
+
+def _settle(target: int) -> None:
+    """Leave no raise pending for this thread: set our own and let it land, here and now.
+
+    Only a raise that lands clears CPython's pending-exception signal, so this one is set
+    (replacing any TimeLimitExceeded the watchdog set and that has not landed) and a
+    loop runs until it arrives, at the loop's next backward jump.
+    """
+    while True:
+        try:
+            if not _async_raise(target, _Settled):
+                return  # no such thread state: nothing can be pending for it
+            while True:
+                pass
+        except _Settled:
+            return
+        except TimeLimitExceeded:  # the dog's landed before ours replaced it: set ours again
+            continue
 
 
 class _Watchdog(threading.Thread):
@@ -226,6 +256,7 @@ class _Watchdog(threading.Thread):
         super().__init__(name="actionkit-eval-limit", daemon=True)
         self.target, self.limit = target, limit
         self.done = False
+        self.fired = False  # set before the first raise; read only after join()
         self.wake = threading.Event()
 
     def run(self) -> None:
@@ -233,14 +264,17 @@ class _Watchdog(threading.Thread):
         while not self.wake.wait(wait):
             if self.done:
                 return
+            self.fired = True
             _async_raise(self.target, TimeLimitExceeded)
             wait = _REFIRE
 
 
-def _async_raise(thread_id: int, exc: Optional[type[BaseException]]) -> None:
-    """Set (or with None, clear) the exception that thread ``thread_id`` raises next."""
-    ctypes.pythonapi.PyThreadState_SetAsyncExc(ctypes.c_ulong(thread_id),
-                                               ctypes.py_object(exc) if exc is not None else None)
+def _async_raise(thread_id: int, exc: type[BaseException]) -> int:
+    """Have thread ``thread_id`` raise ``exc`` at its next instruction boundary (never NULL:
+    see :func:`run_limited`); the number of threads so told (0 or 1)."""
+    told: int = ctypes.pythonapi.PyThreadState_SetAsyncExc(ctypes.c_ulong(thread_id),
+                                                           ctypes.py_object(exc))
+    return told
 
 
 def clip(text: str) -> str:

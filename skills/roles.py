@@ -18,7 +18,8 @@ messages said on the radio (``messages``). Exactly:
   claims nothing).
 - This player claims ball control when it does not claim, no teammate's claim is known,
   the ball is nearer than ``CLAIM_DISTANCE`` and within ``CLAIM_ANGLE`` of its heading,
-  and its utility beats every known teammate's by ``UTILITY_MARGIN``.
+  its utility beats every known teammate's by ``UTILITY_MARGIN``, and it has neither fallen
+  nor kicked this frame (the paper's reasons to abandon a claim are no frame to begin one).
 - It abandons the claim on a fall, after its own kick, when the ball is beyond
   ``RELEASE_DISTANCE`` or ``RELEASE_ANGLE`` (the larger thresholds), or when it hears a
   teammate's claim that began earlier (the same frame: the lower robot number keeps it).
@@ -109,7 +110,8 @@ class BallControl:
             near = ball_distance <= RELEASE_DISTANCE and angle <= RELEASE_ANGLE
             if fallen or kicked or beaten or not near:
                 self.start = None
-        elif other is None and not fallen and ball_distance < CLAIM_DISTANCE and angle < CLAIM_ANGLE:
+        elif (other is None and not fallen and not kicked and ball_distance < CLAIM_DISTANCE
+              and angle < CLAIM_ANGLE):
             stale = frame - CLAIM_TIMEOUT * FRAME_RATE
             rivals = [u for _, u, sent in self._heard.values() if sent >= stale]
             if all(utility > u + UTILITY_MARGIN for u in rivals):

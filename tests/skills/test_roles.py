@@ -8,7 +8,7 @@ jitter, for 10 s of frames.
 
 import random
 
-from hypothesis import given
+from hypothesis import example, given
 from hypothesis import strategies as st
 
 from sim.radio import Radio, RadioConfig
@@ -74,7 +74,12 @@ def test_at_most_one_player_claims_ball_control_for_more_than_a_second(s):
 
 
 @given(scenarios)
-def test_a_claim_is_dropped_on_a_fall_a_kick_or_beyond_the_larger_threshold(s):
+# issue 30: both began a claim in the very frame the player kicked (frames 62 and 84, player 0)
+@example({"n": 2, "goalie": False, "loss": 0.0, "delay": 4, "jitter": 0, "step": 0.0625,
+          "mishaps": 0.0078125, "seed": 213})
+@example({"n": 2, "goalie": False, "loss": 0.0047240767780548166, "delay": 8, "jitter": 1, "step": 0.005,
+          "mishaps": 0.0047240767780548166, "seed": 8})
+def test_a_claim_is_never_held_or_begun_in_a_fall_a_kick_or_beyond_the_larger_threshold(s):
     for rows in simulate(s):
         for claiming, _, d, a, fallen, kicked, *_ in rows:
             if fallen or kicked or d > RELEASE_DISTANCE or abs(a) > RELEASE_ANGLE:
