@@ -66,7 +66,8 @@ print("traced", len(events))
 
 SETUPS = {
     "an exec that ends in time": "run_limited(lambda: None, 1.0)",
-    "an exec stopped at the limit": "try:\n    run_limited(endless, 0.1)\nexcept TimeLimitExceeded:\n    pass",
+    "an exec stopped at the limit":
+        "try:\n    run_limited(endless, 0.1)\nexcept TimeLimitExceeded:\n    pass",
     "an exec that swallows the first raises":
         "try:\n    run_limited(swallowing, 0.1)\nexcept TimeLimitExceeded:\n    pass",
     "exec on another thread, in time and stopped":
