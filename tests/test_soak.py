@@ -1,0 +1,27 @@
+"""The soak's rotation (tests/soak.py) holds every Hypothesis property of the repository."""
+
+import os
+import subprocess
+import sys
+
+from tests.soak import REPO, property_modules
+
+
+def test_the_rotation_holds_every_module_with_a_property_and_no_other():
+    modules = property_modules()
+    for wanted in ("tests/actionkit/test_properties.py", "tests/actionkit/test_composites.py",
+                   "tests/skills/test_roles.py", "tests/skills/keepaway/test_token.py",
+                   "tests/sim/mujoco/test_gait.py"):
+        assert wanted in modules, modules
+    # a property's source inside a string is no property of that module
+    assert "tests/sim/test_session_eval.py" not in modules
+    assert "tests/actionkit/test_action.py" not in modules
+
+
+def test_a_soak_round_runs_the_properties_alone():
+    env = {**os.environ, "ACTIONKIT_PROPERTIES_ONLY": "1"}
+    done = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "--collect-only",
+                           "tests/skills/test_roles.py"], cwd=REPO, env=env, capture_output=True, text=True)
+    collected = [line for line in done.stdout.splitlines() if "::" in line]
+    assert len(collected) == 4 and all("::test_" in line for line in collected), done.stdout
+    assert "2 deselected" in done.stdout, done.stdout
