@@ -22,6 +22,7 @@ from skills.roles import (
     BallControl,
     positioning_utility,
 )
+from tests.properties import simulates_play
 
 FRAMES = int(10 * FRAME_RATE)
 
@@ -64,6 +65,7 @@ def simulate(s):
     return history
 
 
+@simulates_play
 @given(scenarios)
 def test_at_most_one_player_claims_ball_control_for_more_than_a_second(s):
     longest = run = 0
@@ -73,6 +75,7 @@ def test_at_most_one_player_claims_ball_control_for_more_than_a_second(s):
     assert longest <= FRAME_RATE, f"two claims at once for {longest} frames"
 
 
+@simulates_play
 @given(scenarios)
 # issue 30: both began a claim in the very frame the player kicked (frames 62 and 84, player 0)
 @example({"n": 2, "goalie": False, "loss": 0.0, "delay": 4, "jitter": 0, "step": 0.0625,
@@ -86,6 +89,7 @@ def test_a_claim_is_never_held_or_begun_in_a_fall_a_kick_or_beyond_the_larger_th
                 assert not claiming
 
 
+@simulates_play
 @given(scenarios)
 def test_a_claim_begins_only_near_the_ball_and_only_when_no_teammate_claims(s):
     before = None
@@ -98,6 +102,7 @@ def test_a_claim_begins_only_near_the_ball_and_only_when_no_teammate_claims(s):
         before = rows
 
 
+@simulates_play
 @given(scenarios)
 def test_the_roles_follow_the_claims(s):
     for rows in simulate(s):

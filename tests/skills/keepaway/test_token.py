@@ -14,6 +14,7 @@ from hypothesis import strategies as st
 
 from skills.contract import FRAME_RATE
 from skills.keepaway.token import TokenAgent
+from tests.properties import simulates_play
 
 FPS = int(FRAME_RATE)  # frames a second
 FRAMES = 400
@@ -63,6 +64,7 @@ scenarios = st.fixed_dictionaries({
 })
 
 
+@simulates_play
 @given(scenarios)
 def test_never_two_attackers_in_any_frame(s):
     # token.py's promise, exactly: a giver stops being attacker the moment it gives, and each
@@ -72,12 +74,14 @@ def test_never_two_attackers_in_any_frame(s):
     assert max(attackers) <= 1, [f for f, count in enumerate(attackers) if count > 1][:5]
 
 
+@simulates_play
 @given(scenarios)
 def test_the_token_is_never_lost(s):
     _, tokens = simulate(**s)
     assert min(tokens) >= 1
 
 
+@simulates_play
 @given(scenarios)
 def test_an_attacker_exists_within_a_second_once_messages_flow_again(s):
     attackers, _ = simulate(**s)
