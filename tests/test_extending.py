@@ -1,4 +1,4 @@
-"""docs/extending.md's four recipes, run exactly as written: its files, then its sh blocks.
+"""docs/extending.md's five recipes, run exactly as written: its files, then its sh blocks.
 
 Each test writes the files of its recipe and of the recipes before it (a player uses the
 skill, the simulator recipe plays the player) into an empty folder and runs the recipe's
@@ -26,9 +26,9 @@ FILE = re.compile(r"File `([^`]+)`:\n\n```\w+\n(.*?)```", re.S)
 SH = re.compile(r"```sh\n(.*?)```", re.S)
 
 
-def test_the_guide_has_four_recipes_each_with_files_and_commands():
+def test_the_guide_has_five_recipes_each_with_files_and_commands():
     titles = [r.splitlines()[0] for r in RECIPES]
-    assert titles == ["A new skill", "A new player", "A new simulator", "A new task"]
+    assert titles == ["A new skill", "A new player", "A new simulator", "A new task", "A looping striker"]
     assert all(FILE.search(r) and SH.search(r) for r in RECIPES)
 
 
@@ -88,3 +88,24 @@ def test_recipe_a_new_task_plays_its_referee_on_two_simulators(tmp_path):
     for line, out in runs:
         assert re.search(r"shooting: [1-9]\d* episodes", out), f"{line}\n{out}"
         assert "attempt over" in out or "goal" in out
+
+
+STRIKER_LINE = re.compile(
+    r"striker v (.+?): (\d+) goals in (\d+) games of 60 s, a goal in (\d+) of \d+; (\d+) kicks")
+
+
+def test_recipe_a_looping_striker_scores_again_and_again(tmp_path):
+    (_, seeded), (_, game) = _play(5, tmp_path)
+    runs = {label: tuple(map(int, rest)) for label, *rest in STRIKER_LINE.findall(seeded.stdout)}
+    assert set(runs) == {"an empty goal", "players.goalie"}, seeded.stdout
+    # measured with `python try_striker.py 100` (seeds 0-99): a goal in 100/100 games v the
+    # empty goal (96.3-100 %), 77/100 v the goalie (67.8-84.2 %); on this test's seeds 0-19:
+    # 20/20 (83.9-100 %) and 15/20 (53.1-88.8 %)
+    for label, threshold in (("an empty goal", 0.75), ("players.goalie", 0.40)):
+        goals, games, scored, kicks = runs[label]
+        check_rate(f"looping striker (docs/extending.md) v {label}, games with a goal", scored, games,
+                   threshold, f"{goals} goals, {kicks} kicks in {games} games of 60 s")
+        assert kicks > games, f"v {label}: {kicks} kicks in {games} games: the pipeline did not loop"
+    goals, games, _, _ = runs["an empty goal"]
+    assert goals > games  # more than one goal a game: it went back for the ball after each
+    assert "Striker" in game.stdout and re.search(r"score \d+ : 0", game.stdout), game.stdout
