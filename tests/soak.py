@@ -46,7 +46,8 @@ def property_modules() -> list[str]:
     found = []
     for path in sorted(TESTS.rglob("test_*.py")):
         tree = ast.parse(path.read_text(encoding="utf-8"), str(path))
-        if any(_is_property(node) for node in ast.walk(tree)):
+        tops = [*tree.body, *(n for c in tree.body if isinstance(c, ast.ClassDef) for n in c.body)]
+        if any(_is_property(node) for node in tops):  # a @given nested in a test is no property
             found.append(str(path.relative_to(REPO)))
     return found
 

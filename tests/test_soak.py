@@ -16,6 +16,8 @@ def test_the_rotation_holds_every_module_with_a_property_and_no_other():
     # a property's source inside a string is no property of that module
     assert "tests/sim/test_session_eval.py" not in modules
     assert "tests/actionkit/test_action.py" not in modules
+    # nor is a @given inside a test (test_testing.py's mutation check of the tree strategy)
+    assert "tests/actionkit/test_testing.py" not in modules
 
 
 def test_a_soak_round_runs_the_properties_alone():
