@@ -1,17 +1,20 @@
 """The ``actionkit`` command line: ``actionkit run PLAYER ...`` plays players on any registered simulator.
 
-Whatever a user types, a mistake ends in one line on stderr that names the option or the
-file and says what to do, with a non-zero exit (2 for bad input) and no traceback. A
-behaviour that raises during ``run`` freezes its robot for the frame and the game goes on
-(``--fail-fast`` stops instead, exit 1); Ctrl-C stops a run cleanly, keeps what was played
-(trace, replay, summary) and exits 130; a closed stdout (``| head``) ends quietly. A run
-that takes more than PROGRESS_AFTER seconds shows a progress bar (game time, real-time
-factor) on stderr when stderr is a terminal, and nothing when it is not.
+Whatever a user types, a mistake ends in one line on stderr, ``actionkit SUBCOMMAND: error:
+...`` (``actionkit: error:`` before the subcommand is known), that names the option or the
+file and says what to do, with a non-zero exit (2 for bad input) and no traceback; options
+are never abbreviated (``--sec`` is an error that names ``--seconds``). A behaviour that
+raises during ``run`` freezes its robot for the frame and the game goes on (``--fail-fast``
+stops instead, exit 1); Ctrl-C stops a run cleanly, keeps what was played (trace, replay,
+summary) and exits 130; a closed stdout (``| head``) ends quietly. A run that takes more
+than PROGRESS_AFTER seconds shows a progress bar (game time, real-time factor) on stderr
+when stderr is a terminal, and nothing when it is not.
 """
 
 from __future__ import annotations
 
 import argparse
+import difflib
 import math
 import os
 import signal
@@ -20,6 +23,7 @@ import threading
 import time
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
+from contextvars import ContextVar
 from pathlib import Path
 from typing import Any, NoReturn, Optional
 
@@ -63,11 +67,36 @@ class _Console(Console):
         raise BrokenPipeError
 
 
+_COMMAND: ContextVar[str] = ContextVar("actionkit_command", default="actionkit")
+"""``actionkit SUBCOMMAND`` once main knows the subcommand: every error line starts with it."""
+
+
 class _Parser(argparse.ArgumentParser):
-    """argparse with one-line errors: ``actionkit run: error: argument --seconds: ...``."""
+    """argparse with one-line errors (``actionkit run: error: argument --seconds: ...``) and
+    no abbreviated options: ``--sec 2`` is an error naming ``--seconds``, not 2 seconds."""
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        kwargs.setdefault("allow_abbrev", False)
+        super().__init__(*args, **kwargs)
+        self.commands: dict[str, argparse.ArgumentParser] = {}  # the subcommands' parsers, by name
 
     def error(self, message: str) -> NoReturn:
         self.exit(2, f"{self.prog}: error: {message} (see '{self.prog} --help')\n")
+
+
+def _unrecognized(parser: argparse.ArgumentParser, extra: list[str]) -> NoReturn:
+    """``parser``'s error for arguments no option took, naming the options an unknown one may
+    abbreviate (abbreviations are off: ``--sec`` is no ``--seconds``)."""
+    options = [o for a in parser._actions for o in a.option_strings if o.startswith("--")]
+    meant = []
+    for word in extra:
+        name = word.split("=", 1)[0]
+        if name.startswith("--"):
+            longer = [o for o in options if o.startswith(name)]
+            meant += longer or difflib.get_close_matches(name, options, n=1)
+    hint = (f"; options are never abbreviated: did you mean {' or '.join(dict.fromkeys(meant))}?"
+            if meant else "")
+    parser.error(f"unrecognized arguments: {' '.join(extra)}{hint}")
 
 
 # ----- argument types: each names the fix ------------------------------------------------
@@ -189,7 +218,8 @@ def _say(console: Console, label: str, text: str) -> None:
 
 
 def _error(console: Console, text: str) -> None:
-    _say(console, "[red]error:[/]", text)
+    """``actionkit SUBCOMMAND: error: text``, the form argparse's errors have too."""
+    _say(console, f"{escape(_COMMAND.get())}: [red]error:[/]", text)
 
 
 def _warn(console: Console, text: str) -> None:
@@ -594,33 +624,39 @@ def _session(args: argparse.Namespace, out: Console, err: Console) -> int:
 
 # ----- the parser -------------------------------------------------------------------------------
 
-def _parser() -> argparse.ArgumentParser:
+def _parser() -> _Parser:
     parser = _Parser(prog="actionkit", description="actionkit: robot behaviours as actions")
     sub = parser.add_subparsers(dest="command", required=True)
     run = sub.add_parser("run", help="play robots driven by a player module on field2d or MuJoCo")
     run.add_argument("player", help="player module: a path (players/ball_chaser.py) or a dotted name")
     run.add_argument("--robots", type=_team, default=None,
                      help=f"robots of this player (default 1, at most {MAX_TEAM}; keepaway: from the task)")
-    run.add_argument("--opponents", help="player module for the other team")
+    run.add_argument("--opponents", help="player module for the other team (default none: no other team; "
+                                         "keepaway: the task's takers)")
     run.add_argument("--opponent-robots", type=_opponent_team, default=None,
                      help=f"robots of the other team (default 1, at most {MAX_TEAM})")
     run.add_argument("--seconds", type=_seconds, default=None,
                      help=f"game time to play (default {DEFAULT_SECONDS:g}; a match: to full time)")
     run.add_argument("--half", type=_seconds, default=None,
                      help=f"a match's half in seconds (default {HALF_SECONDS:g}, the league's 10 minutes)")
-    run.add_argument("--seed", type=_seed, default=0, help="seed: the same seed gives the same run")
-    run.add_argument("--trace", type=_output, help="write a JSON Lines trace of the run to this file")
+    run.add_argument("--seed", type=_seed, default=0,
+                     help="seed: the same seed gives the same run (default 0)")
+    run.add_argument("--trace", type=_output, help="write a JSON Lines trace of the run to this file "
+                                                   "(default none; with --replay: beside the page)")
     run.add_argument("--radio-delay", type=_delay, default=2, help="radio delay in frames (default 2)")
     run.add_argument("--radio-loss", type=_probability, default=0.05,
                      help="radio loss probability (default 0.05)")
-    run.add_argument("--replay", type=_html_output, help="also write the replay page (HTML) to this file")
+    run.add_argument("--replay", type=_html_output,
+                     help="also write the replay page (HTML) to this file (default none)")
     run.add_argument("--task", choices=task_names(), default="game",
-                     help="a plain game, or keepaway (keepers = PLAYER, takers = --opponents)")
+                     help="a plain game, a match, or keepaway (keepers = PLAYER, takers = --opponents) "
+                          "(default game)")
     sims = simulator_names()
     sim_help = "a registered simulator: " + ", ".join(sims) + " (default field2d)"
     run.add_argument("--sim", choices=sims, default="field2d", help=sim_help)
     run.add_argument("--view", action="store_true",
-                     help="with --sim mujoco: watch in MuJoCo's viewer at real time (needs a display)")
+                     help="with --sim mujoco: watch in MuJoCo's viewer at real time (needs a display; "
+                          "default off)")
     run.add_argument("--fail-fast", action="store_true",
                      help="stop at the first exception in a behaviour (default: that robot freezes "
                           "for the frame, the fault is reported once and the game goes on)")
@@ -628,25 +664,35 @@ def _parser() -> argparse.ArgumentParser:
                      help=f"events to list after the run (default {EVENTS_SHOWN}; 'all')")
     replay = sub.add_parser("replay", help="turn a run's trace into a self-contained HTML replay page")
     replay.add_argument("trace", help="trace file written by 'actionkit run --trace'")
-    replay.add_argument("-o", "--output", type=_html_output, default="replay.html", help="HTML file to write")
+    replay.add_argument("-o", "--output", type=_html_output, default="replay.html",
+                        help="HTML file to write (default replay.html)")
     report = sub.add_parser("trace-report", help="anomalies in a trace: never-run actions, chattering")
     report.add_argument("trace", help="a run's trace, or a TraceRecorder JSON Lines file")
-    report.add_argument("--chatter", type=_chatter, default=5, help="runs this short count as chattering")
+    report.add_argument("--chatter", type=_chatter, default=5,
+                        help="runs of at most this many frames count as chattering (default 5)")
     live = sub.add_parser("session", help="a live session: edit the player while it plays")
     live.add_argument("player", help="player module: a path or a dotted name")
     live.add_argument("--sim", choices=sims, default="field2d", help=sim_help)
-    live.add_argument("--task", choices=task_names(), default="game")
+    live.add_argument("--task", choices=task_names(), default="game",
+                      help="a plain game, a match, or keepaway (keepers = PLAYER, takers = --opponents) "
+                           "(default game)")
     live.add_argument("--robots", type=_team, default=None,
                       help=f"robots of this player (default 1, at most {MAX_TEAM}; keepaway: from the task)")
-    live.add_argument("--opponents", help="player module for the other team (takers for keepaway)")
+    live.add_argument("--opponents", help="player module for the other team (default none: no other "
+                                          "team; keepaway: the task's takers)")
     live.add_argument("--opponent-robots", type=_opponent_team, default=None,
                       help=f"robots of the other team (default 1, at most {MAX_TEAM})")
-    live.add_argument("--seed", type=_seed, default=0)
+    live.add_argument("--seed", type=_seed, default=0,
+                      help="seed: the same seed gives the same start (default 0)")
     live.add_argument("--speed", type=_speed, default=1.0, help="x real time (default 1)")
-    live.add_argument("--port", type=_port, default=0, help="command channel port (0: any free one)")
-    live.add_argument("--no-console", action="store_true", help="no live screen or keyboard")
+    live.add_argument("--port", type=_port, default=0,
+                      help="command channel port (default 0: any free one)")
+    live.add_argument("--no-console", action="store_true",
+                      help="no live screen or keyboard: one line a reload, new fault or refused command "
+                           "(default: the live screen on a terminal, those lines when piped)")
     add_learn_walk(sub, _int_range, _seed, _output)
     add_tournament(sub, _int_range, _seed, _output, _seconds)
+    parser.commands = dict(sub.choices)
     return parser
 
 
@@ -663,9 +709,14 @@ def main(argv: Optional[list[str]] = None, *, out: Optional[Console] = None,
          err: Optional[Console] = None) -> int:
     """Run the command line; returns the exit code (argparse exits 2 on bad options)."""
     out = out or _Console()
-    err = err or _Console(stderr=True)
+    err = err or _Console(stderr=True, soft_wrap=True)  # an error line is one line, however long
+    known = None
     try:
-        args = _parser().parse_args(argv)
+        parser = _parser()
+        args, extra = parser.parse_known_args(argv)
+        if extra:  # the subcommand's parser names them, with its own options
+            _unrecognized(parser.commands[args.command], extra)
+        known = _COMMAND.set(f"actionkit {args.command}")
         command = {"run": _run, "replay": _replay, "trace-report": _report, "session": _session,
                    "learn-walk": learn_walk_command, "tournament": tournament_command}
         return command[args.command](args, out, err)
@@ -675,6 +726,9 @@ def main(argv: Optional[list[str]] = None, *, out: Optional[Console] = None,
     except KeyboardInterrupt:
         _say(err, "[yellow]interrupted:[/]", "stopped by Ctrl-C")
         return EXIT_INTERRUPTED
+    finally:
+        if known is not None:
+            _COMMAND.reset(known)
 
 
 if __name__ == "__main__":

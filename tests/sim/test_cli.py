@@ -314,7 +314,8 @@ def test_a_trace_with_a_damaged_header_is_one_line_naming_it(tmp_path, capsys, g
     code, out, err = _run_cli(capsys, command, str(bad), *(["-o", str(tmp_path / "r.html")]
                                                             if command == "replay" else []))
     assert code == 2 and out == "" and len(_lines(err)) == 1
-    assert err.startswith(f"error: {bad}: a damaged trace (") and "actionkit run --trace FILE" in err
+    assert err.startswith(f"actionkit {command}: error: {bad}: a damaged trace (")
+    assert "actionkit run --trace FILE" in err
 
 
 def test_a_closed_stdout_ends_quietly(tmp_path):
@@ -414,3 +415,61 @@ def test_the_trace_written_line_and_json_are_unchanged_for_good_runs(tmp_path, c
     assert code == 0 and err == "" and f"trace written to {trace}" in out
     assert json.loads(trace.read_text().splitlines()[0])["format"] == "actionkit-sim-trace/1"
     assert os.path.getsize(trace) > 0
+
+
+# ----- what a new user hit (issue 30) ------------------------------------------------------
+
+@pytest.mark.parametrize(("argv", "prefix"), [
+    (["frobnicate"], "actionkit: error: "),
+    (["run"], "actionkit run: error: "),
+    (["run", CHASER, "--seconds", "x"], "actionkit run: error: "),
+    (["run", "nope.py"], "actionkit run: error: "),
+    (["run", CHASER, "--opponents", "nope.py"], "actionkit run: error: "),
+    (["run", CHASER, "--zzz", "3"], "actionkit run: error: "),
+    (["run", CHASER, "--trace", "same.jsonl", "--replay", "./same.jsonl"], "actionkit run: error: "),
+    (["replay", "nope.jsonl", "-o", "/tmp"], "actionkit replay: error: "),
+    (["replay", "nope.jsonl"], "actionkit replay: error: "),
+    (["trace-report", "nope.jsonl"], "actionkit trace-report: error: "),
+    (["session", "nope.py", "--no-console"], "actionkit session: error: "),
+    (["tournament", CHASER], "actionkit tournament: error: "),
+    (["tournament", CHASER, CHASER], "actionkit tournament: error: "),
+    (["learn-walk", "--algorithm", "nope"], "actionkit learn-walk: error: "),
+])
+def test_every_error_line_starts_with_the_command_and_error(capsys, monkeypatch, argv, prefix):
+    monkeypatch.setattr("sim.session_console.run_console", lambda *a, **k: pytest.fail("it started"))
+    code, out, err = _run_cli(capsys, *argv)
+    assert code == 2 and len(_lines(err)) == 1 and err.startswith(prefix), err
+
+
+@pytest.mark.parametrize(("argv", "unknown", "meant"), [
+    (["run", CHASER, "--robot", "3", "--sec", "2"], "--robot", "--robots"),
+    (["run", CHASER, "--sec=2"], "--sec", "--seconds"),
+    (["session", CHASER, "--no-con"], "--no-con", "--no-console"),
+    (["tournament", CHASER, "players.goalie", "--game", "1", "--half", "1"], "--game", "--games"),
+])
+def test_an_option_prefix_is_an_error_naming_the_option_it_may_mean(capsys, monkeypatch, argv, unknown,
+                                                                    meant):
+    monkeypatch.setattr("sim.session_console.run_console", lambda *a, **k: pytest.fail("it started"))
+    code, out, err = _run_cli(capsys, *argv)
+    assert code == 2 and out == "" and len(_lines(err)) == 1, err
+    assert err.startswith(f"actionkit {argv[0]}: error: ") and unknown in err and meant in err, err
+
+
+def _subparsers():
+    parser = cli._parser()
+    sub = next(a for a in parser._actions if isinstance(a, cli.argparse._SubParsersAction))
+    return parser, sub.choices
+
+
+def test_no_parser_takes_abbreviations():
+    parser, choices = _subparsers()
+    assert not parser.allow_abbrev and not any(p.allow_abbrev for p in choices.values())
+
+
+@pytest.mark.parametrize("command", ["run", "replay", "trace-report", "session"])
+def test_every_option_has_help_that_states_its_default(command):
+    _, choices = _subparsers()
+    for action in choices[command]._actions:
+        if not action.option_strings or "--help" in action.option_strings:
+            continue
+        assert action.help and "default" in action.help, (command, action.option_strings, action.help)

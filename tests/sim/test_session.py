@@ -543,8 +543,8 @@ def test_a_busy_port_on_the_command_line_is_one_line_and_exit_2(player_path, cap
         code = main(["session", str(player_path), "--no-console", "--port", str(port)])
     out, err = capsys.readouterr()
     assert code == 2 and out == "" and "Traceback" not in err
-    assert err.startswith(f"error: --port {port}: cannot serve the command channel on 127.0.0.1:{port}: "
-                          "the port is in use") and len(err.strip().splitlines()) == 1, err
+    assert err.startswith(f"actionkit session: error: --port {port}: cannot serve the command channel on "
+                          f"127.0.0.1:{port}: the port is in use") and len(err.strip().splitlines()) == 1, err
 
 
 def test_sys_exit_in_a_behaviour_freezes_that_robot_and_the_session_goes_on(live):
