@@ -176,11 +176,32 @@ def add_parser(sub: Any, integer: Any, seed: Any, output: Any, seconds: Any) -> 
     where = p.add_mutually_exclusive_group()
     where.add_argument("--workers", type=integer(1, 4096, "--workers"), default=None,
                        help="worker processes here (default one per core)")
-    where.add_argument("--scheduler", help="a Dask scheduler address (tcp://host:8786) to run on instead")
+    where.add_argument("--scheduler", help="a Dask scheduler address (tcp://host:8786) to run on instead "
+                                           "(default none: run here)")
     p.add_argument("--keep", type=integer(0, 10_000_000, "--keep"), nargs="+", default=[], metavar="GAME",
-                   help="write these games' traces and replay pages (game numbers as listed)")
+                   help="play these games again with a trace and a replay page (the numbers in the "
+                        "first column of the games table; default none)")
     p.add_argument("--out", default="tournament", help="folder for kept games (default ./tournament)")
-    p.add_argument("--json", type=output, help="write the results (every game, standings, pairings) here")
+    p.add_argument("--json", type=output,
+                   help="write the results (every game, standings, pairings) here (default none)")
+
+
+GAMES_LISTED = 200  # games the printed table lists, at most (--json has every one)
+
+
+def _games_table(t: Tournament) -> Any:
+    """Every game (up to GAMES_LISTED) by its number: the one ``--keep`` takes."""
+    from rich.table import Table
+
+    listed = min(len(t.games), GAMES_LISTED)
+    more = f"; {listed} to {len(t.games) - 1} in --json" if listed < len(t.games) else ""
+    table = Table(title=f"games (numbered for --keep{more})")
+    for column in ("game", "seed", "home", "score", "away"):
+        table.add_column(column, justify="right" if column in ("game", "seed") else "left")
+    for game, (home, away) in zip(t.games[:listed], t.scores[:listed], strict=True):
+        table.add_row(str(game.index), str(game.seed), _short(game.home), f"{home} : {away}",
+                      _short(game.away))
+    return table
 
 
 def tournament_command(args: Any, out: Any, err: Any) -> int:
@@ -195,17 +216,23 @@ def tournament_command(args: Any, out: Any, err: Any) -> int:
     from .replay import write_replay
     from .runner import PlayerError
 
-    if args.sim not in simulator_names():
-        err.print(f"actionkit tournament: error: --sim {args.sim}: choose from "
-                  f"{', '.join(simulator_names())}", markup=False, highlight=False)
+    def error(text: str) -> int:
+        err.print(f"actionkit tournament: error: {text}", markup=False, highlight=False, soft_wrap=True)
         return 2
+
+    if args.sim not in simulator_names():
+        return error(f"--sim {args.sim}: choose from {', '.join(simulator_names())}")
     teams = list(args.teams)
+    if len(teams) < 2:
+        return error(f"argument TEAM: a tournament needs two teams or more, got {' '.join(teams)}; add "
+                     "another player module, e.g. players.goalie")
+    twice = next((team for team in teams if teams.count(team) > 1), None)
+    if twice is not None:
+        return error(f"argument TEAM: {twice} is named twice; give each team once")
     total = len(teams) * (len(teams) - 1) // 2 * args.games
     bad = [k for k in args.keep if k >= total]
     if bad:
-        err.print(f"actionkit tournament: error: --keep {bad[0]}: the games are numbered 0 to {total - 1}",
-                  markup=False, highlight=False)
-        return 2
+        return error(f"--keep {bad[0]}: the games are numbered 0 to {total - 1}")
     progress = Progress(TextColumn("tournament"), BarColumn(),
                         TextColumn("{task.completed}/{task.total} games"), TimeElapsedColumn(),
                         console=err, transient=True, disable=not err.is_terminal)
@@ -215,11 +242,12 @@ def tournament_command(args: Any, out: Any, err: Any) -> int:
             t = round_robin(teams, args.games, seed=args.seed, half_seconds=args.half, sim=args.sim,
                             robots=args.robots, workers=args.workers, scheduler=args.scheduler,
                             on_done=lambda i, r: progress.advance(bar))
-    except (PlayerError, ValueError) as exc:
-        err.print(f"actionkit tournament: error: {exc}", markup=False, highlight=False)
-        return 2
+    except PlayerError as exc:
+        return error(f"argument TEAM: {exc}")
+    except ValueError as exc:
+        return error(str(exc))
     except PoolError as exc:
-        err.print(f"actionkit tournament: a game failed: {exc}", markup=False, highlight=False)
+        error(f"a game failed: {exc}")
         return 1
     table = Table(title=f"{len(t.games)} matches on {args.sim}, 2 x {args.half:g} s, {args.robots} a "
                         f"side, seeds from {args.seed}")
@@ -236,6 +264,7 @@ def tournament_command(args: Any, out: Any, err: Any) -> int:
         pairs.add_row(name, str(p["games"]),
                       f"{p['goal_diff']:+.2f} ({p['ci_low']:+.2f} to {p['ci_high']:+.2f})")
     out.print(pairs)
+    out.print(_games_table(t))
     if args.keep:
         folder = Path(args.out)
         folder.mkdir(parents=True, exist_ok=True)

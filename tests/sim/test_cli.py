@@ -466,7 +466,7 @@ def test_no_parser_takes_abbreviations():
     assert not parser.allow_abbrev and not any(p.allow_abbrev for p in choices.values())
 
 
-@pytest.mark.parametrize("command", ["run", "replay", "trace-report", "session"])
+@pytest.mark.parametrize("command", ["run", "replay", "trace-report", "session", "tournament"])
 def test_every_option_has_help_that_states_its_default(command):
     _, choices = _subparsers()
     for action in choices[command]._actions:

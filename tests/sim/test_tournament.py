@@ -1,6 +1,7 @@
 """actionkit tournament: a seeded round robin on the evaluation pool (sim.tournament)."""
 
 import json
+import re
 
 import pytest
 
@@ -70,3 +71,22 @@ def test_the_command_line_names_bad_options(capsys):
     assert main(["tournament", TEAMS[0]]) == 2
     assert "two teams or more" in capsys.readouterr().err
     assert isinstance(Game(0, "a", "b", 1), Game)
+
+
+def test_the_command_line_names_the_argument_in_one_line_without_internal_names(capsys):
+    for argv, says in ((["tournament", TEAMS[0], "--games", "2"], "two teams or more"),
+                       (["tournament", TEAMS[0], TEAMS[0]], "twice")):
+        assert main(argv) == 2
+        err = capsys.readouterr().err
+        assert len(err.strip().splitlines()) == 1, err
+        assert err.startswith("actionkit tournament: error: argument TEAM: ") and says in err, err
+        assert "round_robin" not in err
+
+
+def test_the_results_list_each_game_by_the_number_keep_takes(capsys):
+    assert main(["tournament", *TEAMS, "--games", "2", "--half", "2", "--workers", "2"]) == 0
+    out = capsys.readouterr().out
+    rows = [" ".join(line.replace("│", " ").split()) for line in out.splitlines()]
+    assert "--keep" in out  # the table says what its numbers are for
+    assert any(re.fullmatch(r"0 0 chasers \d+ : \d+ goalie", r) for r in rows), out  # game 0, seed 0
+    assert any(re.fullmatch(r"1 0 goalie \d+ : \d+ chasers", r) for r in rows), out  # sides swapped
