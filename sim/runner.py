@@ -15,6 +15,7 @@ from __future__ import annotations
 import importlib
 import importlib.util
 import math
+import os
 import sys
 import time
 from collections.abc import Callable, Iterable
@@ -41,6 +42,10 @@ __all__ = [
     "KEEPAWAY_REGION", "MatchResult", "PlayerError", "PlayerModule", "build_world", "load_player",
     "max_team_size", "play",
 ]
+
+
+MODULES_SUGGESTED = 3  # player modules named when a folder is given instead of one
+MODULES_SCANNED = 200  # .py files of that folder looked at, at most
 
 
 class PlayerError(Exception):
@@ -79,10 +84,13 @@ def load_player(spec: str, role: str = "player") -> PlayerModule:
     path = Path(spec)
     what = f"{role} module {spec!r}"
     try:
+        if path.is_dir():
+            raise PlayerError(f"{what} is a folder, not a player module; {_modules_in(path)}")
         if spec.endswith(".py") or path.exists():
             if not path.is_file():
-                raise PlayerError(f"{what}: no such file; give a path to a .py file or a dotted "
-                                  "module name such as players.ball_chaser")
+                raise PlayerError(f"{what}: no such file; " + (
+                    _players_hint(spec) or "give a path to a .py file or a dotted module name such "
+                                           "as players.ball_chaser"))
             name = f"actionkit_player_{path.stem}"
             mod_spec = importlib.util.spec_from_file_location(name, path)
             if mod_spec is None or mod_spec.loader is None:
@@ -98,7 +106,9 @@ def load_player(spec: str, role: str = "player") -> PlayerModule:
     except PlayerError:
         raise
     except ImportError as exc:
-        raise PlayerError(f"{what}: cannot import it ({exc})") from exc
+        missing = isinstance(exc, ModuleNotFoundError) and exc.name == spec
+        hint = _players_hint(spec) if missing else ""
+        raise PlayerError(f"{what}: cannot import it ({exc})" + (f"; {hint}" if hint else "")) from exc
     except SyntaxError as exc:
         raise PlayerError(f"{what}: SyntaxError at {exc.filename}:{exc.lineno}: {exc.msg}; fix the "
                           "module and run again") from exc
@@ -116,6 +126,41 @@ def load_player(spec: str, role: str = "player") -> PlayerModule:
             "fresh root Action for each robot"
         )
     return PlayerModule(label, (module.__doc__ or "").strip(), make_root, module)
+
+
+def _modules_in(folder: Path) -> str:
+    """What to give instead of ``folder``: up to MODULES_SUGGESTED of its .py files that define
+    ``make_root`` (read as text, not imported), or to give a .py file."""
+    found = []
+    for file in sorted(folder.glob("*.py"))[:MODULES_SCANNED]:
+        try:
+            text = file.read_text(encoding="utf-8", errors="replace")
+        except OSError:
+            continue
+        if "def make_root(" in text:
+            found.append(str(file))
+    if not found:
+        return (f"no .py file in it defines make_root(info); give a player module, a .py file that "
+                f"does, e.g. {folder / 'my_player.py'}")
+    more = ", ..." if len(found) > MODULES_SUGGESTED else ""
+    return f"give a player module in it: {', '.join(found[:MODULES_SUGGESTED])}{more}"
+
+
+def _players_hint(spec: str) -> str:
+    """``did you mean players.NAME?`` when ``spec`` (``goalie``, ``goalie.py``) names a module of
+    the installed players package, else ``""``."""
+    stem = spec[:-3] if spec.endswith(".py") else spec
+    if not stem.isidentifier():
+        return ""
+    try:
+        found = importlib.util.find_spec(f"players.{stem}")
+    except (ImportError, ValueError):  # no players package, or a broken one
+        return ""
+    if found is None or not found.origin:
+        return ""
+    relative = os.path.relpath(found.origin)
+    file = found.origin if relative.startswith("..") else relative
+    return f"did you mean players.{stem} (the file {file})?"
 
 
 @dataclass

@@ -419,6 +419,34 @@ def test_the_trace_written_line_and_json_are_unchanged_for_good_runs(tmp_path, c
 
 # ----- what a new user hit (issue 30) ------------------------------------------------------
 
+def test_a_folder_given_as_the_player_says_so_and_names_the_player_modules_in_it(tmp_path, capsys):
+    _player(tmp_path, "alpha.py", RAISER)
+    _player(tmp_path, "beta.py", NAN_WALK)
+    _player(tmp_path, "helpers.py", "X = 1\n")  # no make_root: not suggested
+    code, out, err = _run_cli(capsys, "run", str(tmp_path))
+    assert code == 2 and len(_lines(err)) == 1, err
+    assert "no such file" not in err and "is a folder" in err
+    assert "alpha.py" in err and "beta.py" in err and "helpers.py" not in err
+
+
+def test_an_empty_folder_given_as_the_player_says_to_give_a_py_file(tmp_path, capsys):
+    code, out, err = _run_cli(capsys, "run", str(tmp_path))
+    assert code == 2 and len(_lines(err)) == 1 and "is a folder" in err and ".py file" in err, err
+
+
+@pytest.mark.parametrize("word", ["goalie", "goalie.py"])
+def test_a_bare_word_naming_a_module_of_the_players_package_gets_a_hint(tmp_path, capsys, monkeypatch, word):
+    monkeypatch.chdir(tmp_path)  # where no goalie.py is
+    code, out, err = _run_cli(capsys, "run", CHASER, "--opponents", word, "--seconds", "1")
+    assert code == 2 and len(_lines(err)) == 1, err
+    assert f"opponents module '{word}'" in err and "did you mean players.goalie" in err, err
+
+
+def test_a_missing_module_that_is_not_in_the_players_package_gets_no_hint(capsys):
+    code, out, err = _run_cli(capsys, "run", CHASER, "--opponents", "nosuchplayer", "--seconds", "1")
+    assert code == 2 and len(_lines(err)) == 1 and "did you mean" not in err, err
+
+
 @pytest.mark.parametrize(("argv", "prefix"), [
     (["frobnicate"], "actionkit: error: "),
     (["run"], "actionkit run: error: "),
