@@ -396,10 +396,8 @@ def _run(args: argparse.Namespace, out: Console, err: Console) -> int:
     counts = _counts(args, err)
     if counts is None:
         return 2
-    for player in filter(None, (team, opponents)):
-        out.print(f"[bold]{player.name}[/]: ", end="")
-        out.print(player.doc or "(no docstring)", markup=False, highlight=False, soft_wrap=True)
     radio = RadioConfig(delay=args.radio_delay, loss=args.radio_loss)
+    given = opponents
     default_opponents = task(args.task).opponents
     if default_opponents and opponents is None:
         opponents = load_player(default_opponents, role="opponents")
@@ -410,6 +408,9 @@ def _run(args: argparse.Namespace, out: Console, err: Console) -> int:
     except (PlayerError, ValueError) as exc:
         _error(err, str(exc))
         return 2
+    for player in filter(None, (team, given)):  # once the players are known to play
+        out.print(f"[bold]{player.name}[/]: ", end="")
+        out.print(player.doc or "(no docstring)", markup=False, highlight=False, soft_wrap=True)
     referee: Any = world.referee
     if args.half is not None:
         if not isinstance(referee, MatchReferee):

@@ -71,22 +71,43 @@ def fault_site(tb: Optional[TracebackType], folders: Iterable[str] = ()) -> str:
 
     The innermost frame in one of ``folders`` (the player's own folder), else the innermost
     frame in behaviour code (not the engine: actionkit, sim, the robot contract, the standard
-    library, installed packages), else the innermost frame; ``(raised in file:line)`` follows
-    when the exception was raised elsewhere, e.g. ``me.py:12 (raised in skills/contract.py:80)``
-    for a ``CommandError`` that ``Command.walk`` raised for line 12. ``""`` with no frames.
+    library, installed packages), else the innermost frame. An error the engine raised after
+    the user's code returned (no frame in ``folders``) about an Action whose ``__init__``
+    skipped ``super().__init__()`` is placed at that ``__init__``.
+    ``(raised in file:line)`` follows when the exception was raised elsewhere, e.g.
+    ``me.py:12 (raised in skills/contract.py:80)`` for a ``CommandError`` that ``Command.walk``
+    raised for line 12. ``""`` with no frames.
     """
-    frames = [(frame.f_code.co_filename, line) for frame, line in traceback.walk_tb(tb)]
+    walked = list(traceback.walk_tb(tb))
+    frames = [(frame.f_code.co_filename, line) for frame, line in walked]
     if not frames:
         return ""
     own = tuple(_resolved(f) + os.sep for f in folders)
     order = range(len(frames) - 1, -1, -1)
     chosen = next((i for i in order if own and _resolved(frames[i][0]).startswith(own)), None)
+    raised = shown_file(*frames[-1])
+    if chosen is None and own:
+        action = _action_site([frame for frame, _ in reversed(walked)], own)
+        if action is not None:  # the engine refused the user's action: where it is made
+            return f"{shown_file(*action)} (raised in {raised})"
     if chosen is None:
         chosen = next((i for i in order if not _engine(frames[i][0])), len(frames) - 1)
     where = shown_file(*frames[chosen])
     if chosen != len(frames) - 1:
-        where += f" (raised in {shown_file(*frames[-1])})"
+        where += f" (raised in {raised})"
     return where
+
+
+def _action_site(frames: list[Any], own: tuple[str, ...]) -> Optional[tuple[str, int]]:
+    """The ``__init__``, in the ``own`` folders, of an Action that never ran ``Action.__init__``
+    and that the engine was handling when it raised (a local of ``frames``, innermost first)."""
+    for frame in frames:
+        for value in list(frame.f_locals.values()):
+            if isinstance(value, actionkit.Action) and not value.engine_initialised:
+                code = getattr(type(value).__init__, "__code__", None)
+                if code is not None and _resolved(code.co_filename).startswith(own):
+                    return code.co_filename, code.co_firstlineno
+    return None
 
 
 def error_line(exc: BaseException) -> str:

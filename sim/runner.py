@@ -217,7 +217,27 @@ def _make(player: PlayerModule, info: RobotInfo) -> Action:
         raise PlayerError(
             f"player {player.name}: make_root returned {root!r}, not an Action instance"
         )
+    if not root.engine_initialised:
+        cls = type(root)
+        code = getattr(cls.__init__, "__code__", None)
+        where = shown_file(code.co_filename, code.co_firstlineno) if code else player.name
+        raise PlayerError(
+            f"player {player.name}: make_root returned a {cls.__name__} whose __init__ ({where}) did "
+            f"not run Action.__init__; call super().__init__() in {cls.__name__}.__init__"
+        )
     return root
+
+
+def _robot(player: PlayerModule, root: Action, number: int, side: int, limits: RobotLimits) -> Robot:
+    """The Robot (and its Brain) on ``root``; a PlayerError naming the player if it cannot be built."""
+    try:
+        return Robot(root, number, side, limits=limits, name=f"{player.name}{number}")
+    except Exception as exc:
+        raise PlayerError(
+            f"player {player.name}: no Brain can be built on the {type(root).__name__} make_root "
+            f"returned for robot {number}: {error_line(exc)} at "
+            f"{fault_site(exc.__traceback__, [player.folder])}; fix make_root"
+        ) from exc
 
 
 def build_world(
@@ -266,7 +286,7 @@ def build_world(
             info = RobotInfo(number, side, index, count, spec.length, spec.width, spec.goal_width,
                              setup.region, team_limits, spec.penalty_width, spec.penalty_depth)
             root = _make(player, info)
-            controller = Robot(root, number, side, limits=team_limits, name=f"{player.name}{number}")
+            controller = _robot(player, root, number, side, team_limits)
             world.add_robot(number, side, pose, controller, team_limits)
             number += 1
     world.referee = referee

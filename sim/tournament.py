@@ -114,8 +114,9 @@ def round_robin(teams: Sequence[str], games: int, *, seed: int = 0, half_seconds
         raise ValueError(f"round_robin: a team is named twice in {list(teams)}")
     if games < 1:
         raise ValueError(f"round_robin: games={games}; play at least one game a pairing")
-    for team in teams:
-        load_player(team)  # a bad module is an error here, not in a worker
+    for team in teams:  # a bad module, or a make_root that fails, is an error here, not in a worker
+        player = load_player(team)
+        build_world(player, robots, player, robots, task="match")
     from .learning import run_all
 
     jobs: list[Game] = []

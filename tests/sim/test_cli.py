@@ -419,6 +419,70 @@ def test_the_trace_written_line_and_json_are_unchanged_for_good_runs(tmp_path, c
 
 # ----- what a new user hit (issue 30) ------------------------------------------------------
 
+NO_SUPER = '''"""No super: forgets super().__init__()."""
+from actionkit import Action
+
+
+class Walker(Action):
+    def __init__(self):
+        self.speed = 0.1
+
+    def decideNextAction(self):
+        self.frame.command.walk(self.speed, 0.0, 0.0)
+
+
+def make_root(info):
+    return Walker()
+'''
+
+NO_SUPER_CHILD = '''"""Child without super: the root is fine, its child forgets super().__init__()."""
+from actionkit import Action
+
+
+class Kick(Action):
+    def __init__(self):
+        self.power = 1.0
+
+    def decideNextAction(self):
+        self.frame.command.walk(0.1, 0.0, 0.0)
+
+
+class Chaser(Action):
+    def __init__(self):
+        super().__init__()
+        self.kick = Kick()
+
+    def decideNextAction(self):
+        return self.kick
+
+
+def make_root(info):
+    return Chaser()
+'''
+
+
+@pytest.mark.parametrize("command", ["run", "session"])
+def test_a_root_whose_init_skips_super_init_is_refused_up_front_naming_the_class_and_file(
+        tmp_path, capsys, monkeypatch, command):
+    monkeypatch.setattr("sim.session_console.run_console", lambda *a, **k: pytest.fail("it started"))
+    path = _player(tmp_path, "nosuper.py", NO_SUPER)
+    extra = "--no-console" if command == "session" else "--seconds=1"
+    code, out, err = _run_cli(capsys, command, path, extra)
+    assert code == 2 and out == "" and len(_lines(err)) == 1, err
+    assert err.startswith(f"actionkit {command}: error: ")
+    assert "nosuper.py:6" in err and "call super().__init__() in Walker.__init__" in err, err
+    assert "brain.py" not in err and "site-packages" not in err
+
+
+def test_a_fault_with_no_frame_in_the_players_folder_names_the_players_class(tmp_path, capsys):
+    path = _player(tmp_path, "child.py", NO_SUPER_CHILD)
+    code, out, err = _run_cli(capsys, "run", path, "--seconds", "1")
+    faults = [line for line in _lines(err) if "ActionInitError" in line]
+    assert len(faults) == 1, err
+    assert "child.py:6" in faults[0] and "a Kick whose __init__" in faults[0], faults[0]  # Kick.__init__
+    assert " at " in faults[0] and not faults[0].split(" at ", 1)[1].startswith(str(ROOT / "actionkit"))
+
+
 def test_a_folder_given_as_the_player_says_so_and_names_the_player_modules_in_it(tmp_path, capsys):
     _player(tmp_path, "alpha.py", RAISER)
     _player(tmp_path, "beta.py", NAN_WALK)
