@@ -315,6 +315,7 @@ class Session:
         self.distinct_faults = 0  # faults listed (a repeat of the last one is only counted)
         self.last_reload: Optional[ReloadResult] = None
         self.reloads = 0
+        self.reloads_refused = 0  # of those, refused (a check failed, the old code kept)
         self.held = False
         self.steps_pending = 0
         self.running = False
@@ -381,6 +382,8 @@ class Session:
                                                               f"{exc}")], when=time.time())
         self.last_reload = result
         self.reloads += 1
+        if not result.ok:
+            self.reloads_refused += 1
         self.log.append(str(result))
         if result.ok and self.player.module.__name__ in result.reloaded:
             self.player.doc = (self.player.module.__doc__ or "").strip()
@@ -592,7 +595,15 @@ class Session:
         return {}
 
     def status(self) -> dict[str, Any]:
-        """What the console shows: frame, rate, ball, robots' paths and levels, reloads, errors."""
+        """What the console shows: frame, rate, ball, robots' paths and levels, reloads, errors.
+
+        The keys: ``frame``, ``frame_rate`` (frames a second, measured), ``held``, ``ball``
+        ([x, y] m), ``robots`` (each: number, name, active path, role, pause level, faults);
+        ``reloads``: reload attempts, ``reloads_refused``: those refused (a check failed and the
+        old code was kept; ``last_reload`` says why), ``last_reload``: the latest one's result;
+        ``faults``: the latest distinct faults; ``refused``: commands refused (no token, a wrong
+        token, a malformed or oversized message), not reloads.
+        """
         x, y, _, _ = self.world.ball_state
         return {
             "frame": self.world.frame,
@@ -603,6 +614,7 @@ class Session:
                         "role": str(getattr(r.brain.root, "role", "") or ""),
                         "level": r.level, "faults": r.guard.faults} for n, r in self.safe.items()],
             "reloads": self.reloads,
+            "reloads_refused": self.reloads_refused,
             "last_reload": str(self.last_reload) if self.last_reload else None,
             "faults": [str(f) for f in self.faults],
             "refused": self.refused,

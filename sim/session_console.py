@@ -138,7 +138,8 @@ def _status_line(status: dict[str, Any]) -> str:
     x, y = status["ball"]
     held = ", held" if status["held"] else ""
     text = (f"frame {status['frame']} ({status['frame_rate']:.0f} fps{held}), ball ({x:.2f}, {y:.2f}); "
-            f"{robots}; {len(status['faults'])} faults, {status['reloads']} reloads")
+            f"{robots}; {len(status['faults'])} faults, {status['reloads']} reloads "
+            f"({status['reloads_refused']} refused), {status['refused']} commands refused")
     return text + (f"\nlast reload: {status['last_reload']}" if status["last_reload"] else "")
 
 
@@ -193,18 +194,61 @@ def _view(session: Any) -> Group:
     return Group(table, Text("\n".join(lines)))
 
 
+class _News:
+    """What happened since the last look, as lines: each new line of the session's log (a reload,
+    ok or refused with the reason; a refused command; the world held) and each new fault once."""
+
+    def __init__(self, session: Any) -> None:
+        self.session = session
+        log = list(session.log)
+        self.last: Any = log[-1] if log else None  # the last log line shown (an object: lines repeat)
+        self.faults = session.distinct_faults
+
+    def __call__(self) -> list[Text]:
+        session = self.session
+        log = list(session.log)  # a bounded deque: a line gone before a look is not shown
+        start = next((i + 1 for i in range(len(log) - 1, -1, -1) if log[i] is self.last), 0)
+        if log:
+            self.last = log[-1]
+        lines = [Text(line, style=_style(line)) for line in log[start:]]
+        new, self.faults = session.distinct_faults - self.faults, session.distinct_faults
+        lines += [Text(f"fault: {fault}", style="red") for fault in (list(session.faults)[-new:] if new > 0
+                                                                     else [])]
+        return lines
+
+
+def _style(line: str) -> str:
+    if line.startswith("reloaded "):
+        return "red" if "; problems: " in line else ("yellow" if "kept old __init__ state" in line
+                                                     else "green")
+    refused = ("reload refused", "refused ", "malformed message refused", "the world raised")
+    return "red" if line.startswith(refused) else ""
+
+
 def run_console(session: Any, console: Console, interactive: bool = True) -> None:
-    """Play the session; with ``interactive``, show it live and read typed commands.
+    """Play the session; with ``interactive``, show it live and read typed commands, else
+    (``--no-console``, or stdout piped) print one line a reload, new fault or refused command.
+    Either way each such line is printed once, above the live view if there is one.
 
     Ctrl-C ends the session as ``quit`` does.
     """
-    if not interactive:
-        try:
-            session.run()
-        except KeyboardInterrupt:
-            session.running = False
-        return
     loop = threading.Thread(target=session.run, name="actionkit-session", daemon=True)
+    news = _News(session)
+    if not interactive:
+        loop.start()
+        try:
+            while loop.is_alive():
+                loop.join(0.25)
+                for line in news():
+                    console.print(line, soft_wrap=True)
+        except KeyboardInterrupt:
+            pass
+        finally:  # Ctrl-C, or a closed stdout: the session ends too
+            session.running = False
+            loop.join(2)
+        for line in news():  # what the last frames did
+            console.print(line, soft_wrap=True)
+        return
     loop.start()
     while not session.running and loop.is_alive():  # commands go through the loop from now on
         time.sleep(0.001)
@@ -213,19 +257,11 @@ def run_console(session: Any, console: Console, interactive: bool = True) -> Non
             reader = threading.Thread(target=read_commands, name="actionkit-keyboard", daemon=True,
                                       args=(session, sys.stdin, live.console.print))
             reader.start()
-            reloads, faults = session.reloads, 0
             while loop.is_alive():
                 time.sleep(0.25)
                 live.update(_view(session))
-                if session.reloads != reloads and session.last_reload is not None:
-                    reloads = session.reloads
-                    result = session.last_reload
-                    style = "red" if not result.ok or result.rebuild_errors else (
-                        "yellow" if result.stale else "green")
-                    live.console.print(Text(str(result), style=style))  # once, above the view
-                new, faults = session.distinct_faults - faults, session.distinct_faults
-                for fault in list(session.faults)[-new:] if new > 0 else []:
-                    live.console.print(Text(f"fault: {fault}", style="red"))  # each kind once
+                for line in news():
+                    live.console.print(line, soft_wrap=True)  # once, above the view
     except KeyboardInterrupt:
         session.running = False
         loop.join(2)

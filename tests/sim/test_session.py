@@ -581,3 +581,53 @@ def test_a_session_on_mujoco_reloads_an_edit_keeping_the_state_and_obeys_pause(p
         send(port, {"cmd": "quit", "token": token})
         thread.join(5)
         channel.close()
+
+
+# ----- what a new user hit (issue 30) ------------------------------------------------------
+
+
+def test_without_a_console_each_reload_new_fault_and_refused_command_is_one_line(player_path):
+    from rich.console import Console
+
+    from sim.session_console import run_console
+
+    session = Session(str(player_path), seed=1, speed=4.0)
+    out = io.StringIO()
+    console = Console(file=out, width=80, force_terminal=False, color_system=None)
+    thread = threading.Thread(target=run_console, args=(session, console), kwargs={"interactive": False},
+                              daemon=True)
+    thread.start()
+    try:
+        wait_for(lambda: session.running and session.world.frame > 3)
+        assert not session.submit({"cmd": "hold"})["ok"]  # no token
+        assert not session.submit({"cmd": "hold", "token": "nope"})["ok"]  # a wrong one
+        write(player_path, player(version=2).replace("VERSION = 2", "VERSION = = 2"))
+        wait_for(lambda: session.reloads >= 1)
+        write(player_path, player(version=3))
+        wait_for(lambda: session.reloads >= 2)
+        assert session.submit({"cmd": "exec", "robot": 1, "code": "globals()['BOOM'] = True",
+                               "token": session.token})["ok"]
+        wait_for(lambda: session.fault_count >= 3)
+        time.sleep(0.6)  # the printer looks 4 times a second
+    finally:
+        session.submit({"cmd": "quit", "token": session.token})
+        thread.join(10)
+    lines = out.getvalue().splitlines()
+    assert "refused hold: missing token" in lines and "refused hold: wrong token" in lines, lines
+    refused = [line for line in lines if line.startswith("reload refused, old code kept: ")]
+    assert len(refused) == 1 and "walker.py" in refused[0], lines  # with the reason, on one line
+    assert len([line for line in lines if line.startswith("reloaded ")]) == 1, lines
+    faults = [line for line in lines if line.startswith("fault: ")]
+    assert len(faults) == 1 and "RuntimeError: boom in decide" in faults[0], lines  # not every repeat
+
+
+def test_status_counts_refused_reloads_beside_refused_commands(live):
+    session, port, folder = live
+    write(folder / "walker.py", player(version=2).replace("VERSION = 2", "VERSION = = 2"))
+    wait_for(lambda: session.reloads >= 1)
+    send(port, {"cmd": "hold"})  # no token: a refused command
+    status = send(port, {"cmd": "status"})
+    assert status["last_reload"].startswith("reload refused")
+    assert status["reloads"] == 1 and status["reloads_refused"] == 1, status
+    assert status["refused"] == 1, status  # commands refused, as before
+    assert "reloads_refused" in Session.status.__doc__ and "refused" in Session.status.__doc__
