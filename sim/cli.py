@@ -397,7 +397,6 @@ def _run(args: argparse.Namespace, out: Console, err: Console) -> int:
     if counts is None:
         return 2
     radio = RadioConfig(delay=args.radio_delay, loss=args.radio_loss)
-    given = opponents
     default_opponents = task(args.task).opponents
     if default_opponents and opponents is None:
         opponents = load_player(default_opponents, role="opponents")
@@ -408,7 +407,7 @@ def _run(args: argparse.Namespace, out: Console, err: Console) -> int:
     except (PlayerError, ValueError) as exc:
         _error(err, str(exc))
         return 2
-    for player in filter(None, (team, given)):  # once the players are known to play
+    for player in filter(None, (team, opponents)):  # once they are known to play; a task's own too
         out.print(f"[bold]{player.name}[/]: ", end="")
         out.print(player.doc or "(no docstring)", markup=False, highlight=False, soft_wrap=True)
     referee: Any = world.referee

@@ -565,3 +565,12 @@ def test_every_option_has_help_that_states_its_default(command):
         if not action.option_strings or "--help" in action.option_strings:
             continue
         assert action.help and "default" in action.help, (command, action.option_strings, action.help)
+
+
+def test_a_run_prints_the_docstring_of_every_team_that_plays_the_tasks_own_opponents_too(capsys):
+    # issue 30: the Quick start printed the keepers' docstring only, not the takers' the task adds
+    code, out, _ = _run_cli(capsys, "run", "players/keepaway.py", "--task", "keepaway-2v1",
+                            "--seconds", "1", "--seed", "1")
+    assert code == 0
+    assert "keepaway: Keepaway keepers after the rUNSWift 2004 Open Challenge" in out
+    assert "takers: Hand-coded keepaway takers" in out
