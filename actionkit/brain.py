@@ -302,7 +302,7 @@ class Brain:
         if not target.engine_initialised:
             return ActionInitError(
                 f"{action.path} handed over to a {type(target).__name__} whose __init__ did "
-                "not call super().__init__(); add it as the first line of __init__"
+                "not call super().__init__(); add it as the first line of __init__", type(target)
             )
         if target._runOwner is not None and target._brain is not self:
             return BrainStateError(
@@ -338,7 +338,7 @@ class Brain:
         if not action.engine_initialised:
             raise ActionInitError(
                 f"{type(action).__name__}.__init__ did not call super().__init__(); "
-                "add it as the first line of __init__"
+                "add it as the first line of __init__", type(action)
             )
         if action._brain is self and action.lastFrameID == f:
             where = action.path if action._runOwner is not None else action.name

@@ -6,6 +6,8 @@ to do about it. All of them derive from :class:`ActionError`.
 
 from __future__ import annotations
 
+from typing import Optional
+
 __all__ = [
     "ActionError",
     "ActionInitError",
@@ -29,7 +31,12 @@ class NotAnActionError(ActionError, TypeError):
 
 
 class ActionInitError(ActionError, TypeError):
-    """An Action subclass did not call ``super().__init__()``."""
+    """An Action subclass did not call ``super().__init__()``; ``action_class`` is that subclass
+    (a tool can point at its ``__init__``, the line to fix)."""
+
+    def __init__(self, message: str, action_class: Optional[type] = None) -> None:
+        super().__init__(message)
+        self.action_class = action_class
 
 
 class SlotConflictError(ActionError):

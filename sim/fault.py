@@ -33,7 +33,7 @@ from skills.robot import Robot
 from skills.worldmodel import Sensors
 
 __all__ = ["FailFastError", "Fault", "FaultGuard", "FaultLog", "error_line", "fault_from", "fault_site",
-           "shown_file"]
+           "init_site", "shown_file"]
 
 _ENGINE = tuple(str(p) + os.sep for p in (
     Path(__file__).resolve().parent,  # sim/
@@ -66,48 +66,42 @@ def shown_file(filename: str, line: Optional[int]) -> str:
     return f"{filename if relative.startswith('..') else relative}:{line}"
 
 
-def fault_site(tb: Optional[TracebackType], folders: Iterable[str] = ()) -> str:
-    """``file:line`` in the user's code of an exception with traceback ``tb``.
+def init_site(cls: type) -> Optional[tuple[str, int]]:
+    """Where ``cls.__init__`` is written (file, first line), or None for one not written in Python."""
+    code = getattr(getattr(cls, "__init__", None), "__code__", None)
+    return (code.co_filename, code.co_firstlineno) if code is not None else None
+
+
+def fault_site(tb: Optional[TracebackType], folders: Iterable[str] = (),
+               exc: Optional[BaseException] = None) -> str:
+    """Where a fault happened, as ``file:line`` (see :func:`shown_file`).
 
     The innermost frame in one of ``folders`` (the player's own folder), else the innermost
     frame in behaviour code (not the engine: actionkit, sim, the robot contract, the standard
-    library, installed packages), else the innermost frame. An error the engine raised after
-    the user's code returned (no frame in ``folders``) about an Action whose ``__init__``
-    skipped ``super().__init__()`` is placed at that ``__init__``.
+    library, installed packages), else the innermost frame. An ``ActionInitError`` (``exc``)
+    the engine raised after the user's code returned (no frame in ``folders``) is placed at
+    the ``__init__`` that skipped ``super().__init__()``, when that is in ``folders``.
     ``(raised in file:line)`` follows when the exception was raised elsewhere, e.g.
     ``me.py:12 (raised in skills/contract.py:80)`` for a ``CommandError`` that ``Command.walk``
     raised for line 12. ``""`` with no frames.
     """
-    walked = list(traceback.walk_tb(tb))
-    frames = [(frame.f_code.co_filename, line) for frame, line in walked]
+    frames = [(frame.f_code.co_filename, line) for frame, line in traceback.walk_tb(tb)]
     if not frames:
         return ""
     own = tuple(_resolved(f) + os.sep for f in folders)
     order = range(len(frames) - 1, -1, -1)
     chosen = next((i for i in order if own and _resolved(frames[i][0]).startswith(own)), None)
     raised = shown_file(*frames[-1])
-    if chosen is None and own:
-        action = _action_site([frame for frame, _ in reversed(walked)], own)
-        if action is not None:  # the engine refused the user's action: where it is made
-            return f"{shown_file(*action)} (raised in {raised})"
+    cls = getattr(exc, "action_class", None) if isinstance(exc, actionkit.ActionInitError) else None
+    site = init_site(cls) if chosen is None and own and cls is not None else None
+    if site is not None and _resolved(site[0]).startswith(own):  # where the refused action is made
+        return f"{shown_file(*site)} (raised in {raised})"
     if chosen is None:
         chosen = next((i for i in order if not _engine(frames[i][0])), len(frames) - 1)
     where = shown_file(*frames[chosen])
     if chosen != len(frames) - 1:
         where += f" (raised in {raised})"
     return where
-
-
-def _action_site(frames: list[Any], own: tuple[str, ...]) -> Optional[tuple[str, int]]:
-    """The ``__init__``, in the ``own`` folders, of an Action that never ran ``Action.__init__``
-    and that the engine was handling when it raised (a local of ``frames``, innermost first)."""
-    for frame in frames:
-        for value in list(frame.f_locals.values()):
-            if isinstance(value, actionkit.Action) and not value.engine_initialised:
-                code = getattr(type(value).__init__, "__code__", None)
-                if code is not None and _resolved(code.co_filename).startswith(own):
-                    return code.co_filename, code.co_firstlineno
-    return None
 
 
 def error_line(exc: BaseException) -> str:
@@ -161,7 +155,7 @@ def fault_from(exc: BaseException, frame: int, robot: int, brain: Any = None, na
             path = f"{path}.{hook}"
         elif not path and brain is not None:
             path = brain.active_path()
-    return Fault(frame, robot, path, error_line(exc), where=fault_site(exc.__traceback__, folders),
+    return Fault(frame, robot, path, error_line(exc), where=fault_site(exc.__traceback__, folders, exc),
                  name=name)
 
 

@@ -28,7 +28,7 @@ from actionkit import Action
 from skills.contract import ERS7, FRAME_RATE, RobotLimits
 from skills.robot import Robot, RobotInfo
 
-from .fault import FaultGuard, FaultLog, error_line, fault_site, shown_file
+from .fault import FaultGuard, FaultLog, error_line, fault_site, init_site, shown_file
 from .field import FieldSpec
 from .radio import Radio, RadioConfig
 from .registry import SimulatorError
@@ -208,7 +208,7 @@ def _make(player: PlayerModule, info: RobotInfo) -> Action:
             code = getattr(player.make_root, "__code__", None)
             where = shown_file(code.co_filename, code.co_firstlineno) if code else player.name
         else:
-            where = fault_site(tb, [player.folder])
+            where = fault_site(tb, [player.folder], exc)
         raise PlayerError(
             f"player {player.name}: make_root(info) for robot {info.number} raised "
             f"{error_line(exc)} at {where}; fix make_root"
@@ -219,8 +219,8 @@ def _make(player: PlayerModule, info: RobotInfo) -> Action:
         )
     if not root.engine_initialised:
         cls = type(root)
-        code = getattr(cls.__init__, "__code__", None)
-        where = shown_file(code.co_filename, code.co_firstlineno) if code else player.name
+        site = init_site(cls)
+        where = shown_file(*site) if site else player.name
         raise PlayerError(
             f"player {player.name}: make_root returned a {cls.__name__} whose __init__ ({where}) did "
             f"not run Action.__init__; call super().__init__() in {cls.__name__}.__init__"
@@ -236,7 +236,7 @@ def _robot(player: PlayerModule, root: Action, number: int, side: int, limits: R
         raise PlayerError(
             f"player {player.name}: no Brain can be built on the {type(root).__name__} make_root "
             f"returned for robot {number}: {error_line(exc)} at "
-            f"{fault_site(exc.__traceback__, [player.folder])}; fix make_root"
+            f"{fault_site(exc.__traceback__, [player.folder], exc)}; fix make_root"
         ) from exc
 
 
