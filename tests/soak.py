@@ -9,7 +9,8 @@ take turns: round k runs the k-th module of the rotation, only its properties
 first, so the whole rotation is covered again and again however long the soak lasts. It
 stops at the first failure with the command that reproduces it, and stops a round that
 outlasts ``--round-limit`` minutes (a stall is a failure too). Give test paths to soak only
-those. Run it before resolving an issue that touches a property; CI runs the derandomized
+those (a given file without a property is named and left out). Run it before resolving an
+issue that touches a property; CI runs the derandomized
 ``ci`` profile instead.
 """
 
@@ -41,15 +42,17 @@ def _is_property(node: ast.AST) -> bool:
     return False
 
 
+def has_property(path: Path) -> bool:
+    """True if the module at ``path`` has a Hypothesis property among its tests (a ``@given``
+    nested inside a test is no property of the module)."""
+    tree = ast.parse(path.read_text(encoding="utf-8"), str(path))
+    tops = [*tree.body, *(n for c in tree.body if isinstance(c, ast.ClassDef) for n in c.body)]
+    return any(_is_property(node) for node in tops)
+
+
 def property_modules() -> list[str]:
     """Every test module (a path relative to the repository) with a Hypothesis property, sorted."""
-    found = []
-    for path in sorted(TESTS.rglob("test_*.py")):
-        tree = ast.parse(path.read_text(encoding="utf-8"), str(path))
-        tops = [*tree.body, *(n for c in tree.body if isinstance(c, ast.ClassDef) for n in c.body)]
-        if any(_is_property(node) for node in tops):  # a @given nested in a test is no property
-            found.append(str(path.relative_to(REPO)))
-    return found
+    return [str(path.relative_to(REPO)) for path in sorted(TESTS.rglob("test_*.py")) if has_property(path)]
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -63,7 +66,19 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     if not args.minutes > 0:
         parser.error(f"argument --minutes: {args.minutes}: give a duration > 0, e.g. 30")
-    rotation = args.paths or property_modules()
+    rotation = property_modules()
+    if args.paths:  # the given modules that hold properties; the others have nothing to soak
+        given = [p for p in args.paths if Path(p).suffix == ".py" and (REPO / p).is_file()]
+        missing = sorted(set(args.paths) - set(given))
+        if missing:
+            parser.error(f"no such test module: {', '.join(missing)}; give .py paths relative to "
+                         "the repository")
+        rotation = [p for p in given if has_property(REPO / p)]
+        skipped = [p for p in given if p not in rotation]
+        if skipped:
+            print(f"soak: no property in {', '.join(skipped)}: not soaked", flush=True)
+        if not rotation:
+            parser.error(f"no Hypothesis property in {', '.join(given)}; give a module with a @given test")
     env = {**os.environ, "HYPOTHESIS_PROFILE": "soak", "ACTIONKIT_PROPERTIES_ONLY": "1"}
     env.pop("CI", None)
     print(f"soak: {len(rotation)} modules in the rotation: {', '.join(rotation)}", flush=True)

@@ -27,3 +27,12 @@ def test_a_soak_round_runs_the_properties_alone():
     collected = [line for line in done.stdout.splitlines() if "::" in line]
     assert len(collected) == 4 and all("::test_" in line for line in collected), done.stdout
     assert "2 deselected" in done.stdout, done.stdout
+
+
+def test_given_paths_without_a_property_are_named_and_left_out():
+    done = subprocess.run([sys.executable, "-m", "tests.soak", "--minutes", "0.01", "tests/properties.py",
+                           "tests/soak.py", "tests/skills/keepaway/test_positioning.py"],
+                          cwd=REPO, capture_output=True, text=True)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "no property in tests/properties.py, tests/soak.py: not soaked" in done.stdout
+    assert "1 of 1 modules covered" in done.stdout, done.stdout
