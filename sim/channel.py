@@ -45,7 +45,7 @@ class _Handler(socketserver.StreamRequestHandler):
             if len(line) > MAX_MESSAGE and not line.endswith(b"\n"):
                 reply: dict[str, Any] = {"ok": False, "error": f"message over {MAX_MESSAGE} bytes refused"}
                 session.refused += 1
-                session.log.append(reply["error"])
+                session.say(reply["error"])
                 self._skip_rest_of_line()
             else:
                 reply = self._answer(line)
@@ -66,7 +66,7 @@ class _Handler(socketserver.StreamRequestHandler):
             message = json.loads(line.decode("utf-8"))
         except (UnicodeDecodeError, ValueError, RecursionError) as exc:  # RecursionError: [[[[...
             session.refused += 1
-            session.log.append(f"malformed message refused: {type(exc).__name__}")
+            session.say(f"malformed message refused: {type(exc).__name__}")
             problem = str(exc) if not isinstance(exc, RecursionError) else "nested too deeply"
             return {"ok": False, "error": f"not a JSON line: {problem}; send one JSON object a line, "
                                           'e.g. {"cmd": "help"}'}

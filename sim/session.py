@@ -30,6 +30,7 @@ MuJoCo, ...) with robots driven by a player module and, between frames:
 from __future__ import annotations
 
 import ast
+import itertools
 import os
 import queue
 import secrets
@@ -320,7 +321,8 @@ class Session:
         self.steps_pending = 0
         self.running = False
         self.refused = 0
-        self.log: deque[str] = deque(maxlen=200)
+        self.log: deque[tuple[int, str]] = deque(maxlen=200)  # the latest lines of say(), numbered
+        self._line_numbers = itertools.count(1)
         self._requests: queue.Queue[_Request] = queue.Queue()
         self._last_watch = 0.0
         self._asides: set[Aside] = set()
@@ -384,11 +386,11 @@ class Session:
         self.reloads += 1
         if not result.ok:
             self.reloads_refused += 1
-        self.log.append(str(result))
+        self.say(str(result))
         if result.ok and self.player.module.__name__ in result.reloaded:
             self.player.doc = (self.player.module.__doc__ or "").strip()
             first = self.player.doc.splitlines()[0] if self.player.doc else ""
-            self.log.append(f"{self.player.name}: {first}")  # the docstring, on reload too (5.8)
+            self.say(f"{self.player.name}: {first}")  # the docstring, on reload too (5.8)
         return result
 
     def _world_fault(self, exc: Exception) -> None:
@@ -398,8 +400,13 @@ class Session:
         self.steps_pending = 0
         self.record_fault(fault_from(exc, self.world.frame, 0, name="held; go tries again",
                                      path="world.step", folders=[self.player_folder]))
-        self.log.append(f"the world raised {error_line(exc)}; held at frame {self.world.frame}: "
+        self.say(f"the world raised {error_line(exc)}; held at frame {self.world.frame}: "
                         "fix it (exec) and type go")
+
+    def say(self, line: str) -> None:
+        """Add ``line`` to the session's log: a reload, a refused command, the world held (the
+        console prints each line once)."""
+        self.log.append((next(self._line_numbers), line))
 
     def record_fault(self, fault: Fault) -> None:
         self.fault_count += 1
@@ -496,7 +503,7 @@ class Session:
         else:
             return
         self.refused += 1
-        self.log.append(f"refused {name}: {'missing' if given in (None, '') else 'wrong'} token")
+        self.say(f"refused {name}: {'missing' if given in (None, '') else 'wrong'} token")
         raise SessionError(problem)
 
     def _dispatch(self, m: dict[str, Any]) -> Union[dict[str, Any], Aside]:

@@ -200,17 +200,16 @@ class _News:
 
     def __init__(self, session: Any) -> None:
         self.session = session
-        log = list(session.log)
-        self.last: Any = log[-1] if log else None  # the last log line shown (an object: lines repeat)
+        self.seen = session.log[-1][0] if session.log else 0  # the number of the last line shown
         self.faults = session.distinct_faults
 
     def __call__(self) -> list[Text]:
         session = self.session
-        log = list(session.log)  # a bounded deque: a line gone before a look is not shown
-        start = next((i + 1 for i in range(len(log) - 1, -1, -1) if log[i] is self.last), 0)
+        # the lines numbered after the last one shown (one the bounded log dropped is lost)
+        log = [(n, line) for n, line in list(session.log) if n > self.seen]
         if log:
-            self.last = log[-1]
-        lines = [Text(line, style=_style(line)) for line in log[start:]]
+            self.seen = log[-1][0]
+        lines = [Text(line, style=_style(line)) for _, line in log]
         new, self.faults = session.distinct_faults - self.faults, session.distinct_faults
         lines += [Text(f"fault: {fault}", style="red") for fault in (list(session.faults)[-new:] if new > 0
                                                                      else [])]
